@@ -1,0 +1,54 @@
+# vca: axisymmetric magnetostatic FEA and design verification for cylindrical voice-coil actuators.
+# Modules are built in dependency order; each folder declares its own library target:
+#   common <- mesh <- solver <- postproc <- {design, dynamics} <- app
+cmake_minimum_required(VERSION 3.20)
+
+# CGAL is very slow without optimisation (NOTES-deps.md): default to Release before find_package.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+project(vca VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VCA_WERROR "Treat warnings in vca code as errors" OFF)
+option(VCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VCA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VCA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VcaWarnings)
+
+if(VCA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(common)
+add_subdirectory(mesh)
+add_subdirectory(solver)
+add_subdirectory(postproc)
+add_subdirectory(design)
+add_subdirectory(dynamics)
+add_subdirectory(app)
+
+if(VCA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+  add_subdirectory(cases)
+endif()
+
+if(VCA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

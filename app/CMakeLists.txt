@@ -1,0 +1,1 @@
+# app: see the issue that builds this module.

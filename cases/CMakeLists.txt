@@ -1,0 +1,1 @@
+# cases: see the issue that builds this module.

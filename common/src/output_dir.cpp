@@ -1,0 +1,110 @@
+#include <vca/common/output_dir.hpp>
+
+#include <vca/common/error.hpp>
+
+#include <atomic>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <set>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace fs = std::filesystem;
+
+namespace vca {
+
+namespace {
+std::mutex g_live_mutex;
+std::set<std::string>& live_staging() {
+  static std::set<std::string> s;
+  return s;
+}
+
+std::string unique_suffix() {
+  static std::atomic<unsigned> counter{0};
+  return fmt::format("{}.{}", static_cast<long>(::getpid()), counter++);
+}
+}  // namespace
+
+OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
+  const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec)
+    throw InputError("", "-o", 0,
+                     fmt::format("cannot create output directory '{}': {}", parent.string(), ec.message()));
+  staging_ = parent / fmt::format(".{}.staging-{}", dir_.filename().string(), unique_suffix());
+  fs::create_directories(staging_, ec);
+  if (ec)
+    throw InputError("", "-o", 0,
+                     fmt::format("cannot create '{}': {}", staging_.string(), ec.message()));
+  std::lock_guard lock(g_live_mutex);
+  live_staging().insert(staging_.string());
+}
+
+OutputDir::~OutputDir() {
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  std::lock_guard lock(g_live_mutex);
+  live_staging().erase(staging_.string());
+}
+
+fs::path OutputDir::staged(const std::string& name) const { return staging_ / name; }
+
+void OutputDir::write(const std::string& name, const std::function<void(std::ostream&)>& fill) {
+  const fs::path p = staged(name);
+  fs::create_directories(p.parent_path());
+  std::ofstream out(p, std::ios::binary);
+  if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", p.string()));
+  fill(out);
+  out.flush();
+  if (!out) throw std::runtime_error(fmt::format("error while writing '{}'", p.string()));
+}
+
+void OutputDir::write_text(const std::string& name, const std::string& text) {
+  write(name, [&](std::ostream& o) { o << text; });
+}
+
+void OutputDir::commit() {
+  if (committed_) return;
+  fs::create_directories(dir_);
+  // Move files (recursively) into place; each rename is atomic on one filesystem.
+  for (auto it = fs::recursive_directory_iterator(staging_); it != fs::recursive_directory_iterator();
+       ++it) {
+    const fs::path rel = fs::relative(it->path(), staging_);
+    const fs::path target = dir_ / rel;
+    if (it->is_directory()) {
+      fs::create_directories(target);
+    } else {
+      fs::create_directories(target.parent_path());
+      fs::rename(it->path(), target);
+    }
+  }
+  committed_ = true;
+}
+
+void write_file_atomic(const fs::path& path, const std::function<void(std::ostream&)>& fill) {
+  const fs::path tmp = path.parent_path() / fmt::format(".{}.tmp-{}", path.filename().string(), unique_suffix());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+    fill(out);
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("error while writing '{}'", tmp.string()));
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+void remove_all_staging_dirs() noexcept {
+  // Called from a signal handler path in the app: best effort, no allocation guarantees.
+  std::error_code ec;
+  for (const auto& s : live_staging()) fs::remove_all(s, ec);
+}
+
+}  // namespace vca

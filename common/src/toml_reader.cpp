@@ -1,0 +1,244 @@
+#include <vca/common/toml_reader.hpp>
+
+#include <vca/common/error.hpp>
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace vca {
+
+TomlReader::TomlReader(std::string file, const toml::table& table, std::string path)
+    : file_(std::move(file)), table_(table), path_(std::move(path)) {}
+
+toml::table TomlReader::parse_file(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file))
+    throw InputError(file.string(), "", 0, "file not found");
+  try {
+    return toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(file.string(), "", static_cast<int>(e.source().begin.line),
+                     fmt::format("TOML syntax error: {}", e.description()));
+  }
+}
+
+bool TomlReader::has(const std::string& key) const { return table_.contains(key); }
+
+std::string TomlReader::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+int TomlReader::line_of(const std::string& key) const {
+  const toml::node* n = node(key);
+  if (n == nullptr) return static_cast<int>(table_.source().begin.line);
+  return static_cast<int>(n->source().begin.line);
+}
+
+const toml::node* TomlReader::node(const std::string& key) const { return table_.get(key); }
+
+void TomlReader::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(file_, key_path(key), line_of(key), reason);
+}
+
+const toml::node& TomlReader::require(const std::string& key) {
+  used_.insert(key);
+  const toml::node* n = node(key);
+  if (n == nullptr) {
+    // Point at the table header line when the key is missing.
+    throw InputError(file_, key_path(key), static_cast<int>(table_.source().begin.line),
+                     "missing required key");
+  }
+  return *n;
+}
+
+namespace {
+const char* type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::table: return "a table";
+    default: return "a date/time";
+  }
+}
+}  // namespace
+
+double TomlReader::get_double(const std::string& key) {
+  const toml::node& n = require(key);
+  double v = 0;
+  if (auto f = n.as_floating_point())
+    v = f->get();
+  else if (auto i = n.as_integer())
+    v = static_cast<double>(i->get());
+  else
+    fail(key, fmt::format("expected a number, got {}", type_name(n)));
+  if (!std::isfinite(v)) fail(key, "must be a finite number");
+  return v;
+}
+
+double TomlReader::get_double(const std::string& key, double fallback) {
+  used_.insert(key);
+  return has(key) ? get_double(key) : fallback;
+}
+
+std::optional<double> TomlReader::get_double_opt(const std::string& key) {
+  used_.insert(key);
+  if (!has(key)) return std::nullopt;
+  return get_double(key);
+}
+
+long long TomlReader::get_int(const std::string& key) {
+  const toml::node& n = require(key);
+  if (auto i = n.as_integer()) return i->get();
+  if (auto f = n.as_floating_point()) {
+    const double v = f->get();
+    if (std::isfinite(v) && v == std::round(v) && std::abs(v) < 9e15) return static_cast<long long>(v);
+  }
+  fail(key, fmt::format("expected an integer, got {}", type_name(n)));
+}
+
+long long TomlReader::get_int(const std::string& key, long long fallback) {
+  used_.insert(key);
+  return has(key) ? get_int(key) : fallback;
+}
+
+bool TomlReader::get_bool(const std::string& key, bool fallback) {
+  used_.insert(key);
+  if (!has(key)) return fallback;
+  const toml::node& n = require(key);
+  if (auto b = n.as_boolean()) return b->get();
+  fail(key, fmt::format("expected true or false, got {}", type_name(n)));
+}
+
+std::string TomlReader::get_string(const std::string& key) {
+  const toml::node& n = require(key);
+  if (auto s = n.as_string()) return s->get();
+  fail(key, fmt::format("expected a string, got {}", type_name(n)));
+}
+
+std::string TomlReader::get_string(const std::string& key, const std::string& fallback) {
+  used_.insert(key);
+  return has(key) ? get_string(key) : fallback;
+}
+
+std::string TomlReader::get_choice(const std::string& key, const std::vector<std::string>& allowed,
+                                   const std::string& fallback) {
+  const std::string v = get_string(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("'" + a + "'");
+  fail(key, fmt::format("'{}' is not one of {}", v, list));
+}
+
+double TomlReader::get_positive(const std::string& key) {
+  const double v = get_double(key);
+  if (!(v > 0)) fail(key, fmt::format("must be positive (got {})", v));
+  return v;
+}
+
+double TomlReader::get_positive(const std::string& key, double fallback) {
+  used_.insert(key);
+  return has(key) ? get_positive(key) : fallback;
+}
+
+double TomlReader::get_nonnegative(const std::string& key) {
+  const double v = get_double(key);
+  if (v < 0) fail(key, fmt::format("must not be negative (got {})", v));
+  return v;
+}
+
+double TomlReader::get_nonnegative(const std::string& key, double fallback) {
+  used_.insert(key);
+  return has(key) ? get_nonnegative(key) : fallback;
+}
+
+std::vector<double> TomlReader::get_double_array(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (a == nullptr) fail(key, fmt::format("expected an array of numbers, got {}", type_name(n)));
+  std::vector<double> out;
+  out.reserve(a->size());
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (auto f = e.as_floating_point())
+      out.push_back(f->get());
+    else if (auto iv = e.as_integer())
+      out.push_back(static_cast<double>(iv->get()));
+    else
+      throw InputError(file_, fmt::format("{}[{}]", key_path(key), i),
+                       static_cast<int>(e.source().begin.line),
+                       fmt::format("expected a number, got {}", type_name(e)));
+    if (!std::isfinite(out.back()))
+      throw InputError(file_, fmt::format("{}[{}]", key_path(key), i),
+                       static_cast<int>(e.source().begin.line), "must be a finite number");
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> TomlReader::get_double_matrix(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (a == nullptr) fail(key, fmt::format("expected an array of arrays, got {}", type_name(n)));
+  std::vector<std::vector<double>> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& row = *a->get(i);
+    const toml::array* ra = row.as_array();
+    const std::string kp = fmt::format("{}[{}]", key_path(key), i);
+    const int line = static_cast<int>(row.source().begin.line);
+    if (ra == nullptr) throw InputError(file_, kp, line, "expected an array of numbers");
+    std::vector<double> r;
+    for (std::size_t j = 0; j < ra->size(); ++j) {
+      const toml::node& e = *ra->get(j);
+      if (auto f = e.as_floating_point())
+        r.push_back(f->get());
+      else if (auto iv = e.as_integer())
+        r.push_back(static_cast<double>(iv->get()));
+      else
+        throw InputError(file_, kp, line, fmt::format("expected a number, got {}", type_name(e)));
+      if (!std::isfinite(r.back())) throw InputError(file_, kp, line, "must be a finite number");
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+TomlReader TomlReader::sub(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::table* t = n.as_table();
+  if (t == nullptr) fail(key, fmt::format("expected a table, got {}", type_name(n)));
+  return TomlReader(file_, *t, key_path(key));
+}
+
+std::optional<TomlReader> TomlReader::sub_opt(const std::string& key) {
+  used_.insert(key);
+  if (!has(key)) return std::nullopt;
+  return sub(key);
+}
+
+std::vector<TomlReader> TomlReader::sub_array(const std::string& key) {
+  used_.insert(key);
+  std::vector<TomlReader> out;
+  if (!has(key)) return out;
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (a == nullptr || !a->is_array_of_tables())
+    fail(key, fmt::format("expected an array of tables ([[{}]]), got {}", key, type_name(n)));
+  for (std::size_t i = 0; i < a->size(); ++i)
+    out.emplace_back(file_, *a->get(i)->as_table(), fmt::format("{}[{}]", key_path(key), i));
+  return out;
+}
+
+void TomlReader::accept(const std::string& key) { used_.insert(key); }
+
+void TomlReader::finish() const {
+  for (const auto& [k, v] : table_) {
+    const std::string key(k.str());
+    if (!used_.count(key))
+      throw InputError(file_, key_path(key), static_cast<int>(v.source().begin.line),
+                       "unknown key (misspelt, or not valid in this section)");
+  }
+}
+
+}  // namespace vca

@@ -1,0 +1,1 @@
+# design: see the issue that builds this module.

@@ -1,0 +1,1 @@
+# dynamics: see the issue that builds this module.

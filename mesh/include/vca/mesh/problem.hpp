@@ -1,0 +1,80 @@
+#pragma once
+// A complete axisymmetric magnetostatic problem at one configuration (one coil position).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vca/mesh/geometry.hpp>
+#include <vca/mesh/material_spec.hpp>
+
+namespace vca::mesh {
+
+/// A coil: uniform current density over its cross-section, along +phi for positive current.
+struct Coil {
+  std::string name;
+  int region = -1;           ///< index into Problem::regions (the coil's own region, or a band)
+  double turns = 1;          ///< N [-]
+  double current = 0;        ///< I per turn [A], signed (+ = along +phi)
+  /// If set, the coil's true cross-section is this box inside `region` (a band of air that the
+  /// coil travels in, meshed once for a whole sweep); elements are clipped against it.
+  std::optional<Box> window;
+  double area = 0;           ///< cross-section [m^2] (window, or region); set by finalise()
+  /// Gross current density J = N I / A [A/m^2].
+  double current_density() const { return turns * current / area; }
+};
+
+/// A permanent magnet region, magnetised along (cos a, sin a) in the (r, z) plane.
+struct Magnet {
+  int region = -1;
+  double direction = 1.5707963267948966;  ///< angle from +r towards +z [rad]; +z = pi/2
+};
+
+enum class BoundaryKind {
+  Dirichlet,     ///< A = 0 on the far boundary
+  Open,          ///< shell transformation to infinity between r_in and r_out
+  UniformField,  ///< A = B0 r / 2 on the far boundary (uniform axial field B0)
+};
+enum class DomainShape { Semicircle, Rectangle };
+
+struct BoundarySpec {
+  BoundaryKind kind = BoundaryKind::Dirichlet;
+  DomainShape shape = DomainShape::Semicircle;
+  /// Semicircle: radius of the far boundary (Dirichlet/UniformField) or the inner radius of the
+  /// shell (Open), centred on the axis at the middle of the model's z extent [m]. 0 = automatic.
+  double radius = 0;
+  /// Rectangle: the domain box; r0 must be 0 [m]. Unset = automatic.
+  std::optional<Box> box;
+  double padding_factor = 3.0;  ///< automatic size = factor x the model's half-diagonal
+  double shell_ratio = 1.5;     ///< Open: r_out / r_in
+  double B0 = 0;                ///< UniformField: axial flux density [T]
+};
+
+struct MeshControls {
+  double size = 0;            ///< global target size in regions [m]; 0 = automatic
+  double min_angle_deg = 20.7;  ///< CGAL bound B = sqrt(2), sin(a) = 1/(2B) -> 20.7 deg
+  double grading = 0.25;      ///< size growth per unit distance away from regions [-] (h += g d)
+  double max_size = 0;        ///< cap in the background air [m]; 0 = automatic
+  double max_segment_deg = 5; ///< arc discretisation [deg]
+  int order = 2;              ///< element order 1 or 2
+  std::map<std::string, double> region_size;  ///< per-region size [m]
+};
+
+struct Problem {
+  std::string name;
+  std::vector<Region> regions;
+  std::map<std::string, MaterialSpec> materials;
+  std::vector<Coil> coils;
+  std::vector<Magnet> magnets;
+  BoundarySpec boundary;
+  MeshControls mesh;
+  std::string background_material = "air";
+
+  int region_index(const std::string& name) const;  ///< -1 if absent
+  /// Bounding box of all regions [m].
+  Box model_box() const;
+  /// Link coils to their polygons and check the description; throws InputError naming @p file.
+  void finalise(const std::string& file);
+};
+
+}  // namespace vca::mesh

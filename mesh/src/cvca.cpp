@@ -1,0 +1,90 @@
+#include <vca/mesh/cvca.hpp>
+
+#include <vca/common/error.hpp>
+#include <vca/common/units.hpp>
+
+#include <fmt/format.h>
+
+namespace vca::mesh {
+
+void CvcaParams::validate(const std::string& file) const {
+  auto need_pos = [&](double v, const char* key) {
+    if (!(v > 0)) throw InputError(file, fmt::format("cvca.{}", key), 0, fmt::format("must be positive (got {})", v / units::mm));
+  };
+  need_pos(r, "r_mm");
+  need_pos(g, "g_mm");
+  need_pos(r_m, "r_m_mm");
+  need_pos(l_m, "l_m_mm");
+  need_pos(l, "l_mm");
+  need_pos(s, "s_mm");
+  need_pos(x1, "x1_mm");
+  need_pos(x2, "x2_mm");
+  need_pos(x3, "x3_mm");
+  if (c < 0) throw InputError(file, "cvca.c_mm", 0, "must not be negative");
+  if (!(N > 0)) throw InputError(file, "cvca.N", 0, "must be positive");
+  // Paper constraint g7: 0 < r_m <= r.
+  if (r_m > r * (1 + 1e-12))
+    throw InputError(file, "cvca.r_m_mm", 0,
+                     fmt::format("magnet radius {} mm exceeds the core radius r = {} mm (paper g7: r_m <= r)",
+                                 r_m / units::mm, r / units::mm));
+  // Paper constraint g8: g - c > 0 (the coil has a thickness).
+  if (!(g - c > 0))
+    throw InputError(file, "cvca.c_mm", 0,
+                     fmt::format("clearance c = {} mm leaves no coil in the gap g = {} mm (paper g8: g - c > 0)",
+                                 c / units::mm, g / units::mm));
+  if (c_in < 0 || c_in > c)
+    throw InputError(file, "cvca.c_in_mm", 0, fmt::format("must lie in [0, c] = [0, {}] mm", c / units::mm));
+  // The coil (length l + s) must fit between the bottom plate and the pole face at x = 0.
+  if (x3 + l_m < s * (1 - 1e-12))
+    throw InputError(file, "cvca.s_mm", 0,
+                     fmt::format("stroke s = {} mm exceeds x3 + l_m = {} mm: the coil would hit the bottom plate at x = 0",
+                                 s / units::mm, (x3 + l_m) / units::mm));
+  if (x < -1e-12 || x > s * (1 + 1e-12))
+    throw InputError(file, "cvca.x_mm", 0,
+                     fmt::format("coil position {} mm lies outside the stroke [0, {}] mm", x / units::mm, s / units::mm));
+  if (current_given && !(std::abs(I) >= 0)) throw InputError(file, "cvca.I_A", 0, "must be a number");
+}
+
+// Regions of paper_cvca.md, "Regions". Magnet along +z by default; coil moves with x.
+Problem build_cvca(const CvcaParams& p, double x, CoilModel model) {
+  Problem pb;
+  pb.name = "cvca";
+  const double zm0 = p.x1 + p.x3;       // magnet bottom
+  const double zm1 = zm0 + p.l_m;       // magnet top = pole bottom
+  const double LA = p.L_A();
+  auto add = [&](const std::string& name, const std::string& mat, const Box& b) {
+    Region reg;
+    reg.name = name;
+    reg.material = mat;
+    reg.boundary = Polygon::rectangle(b);
+    pb.regions.push_back(std::move(reg));
+    return static_cast<int>(pb.regions.size()) - 1;
+  };
+  add("bottom_plate", p.core_material, {0, p.R_A(), 0, p.x1});
+  add("lower_yoke", p.core_material, {0, p.r, p.x1, zm0});
+  const int magnet = add("magnet", p.magnet_material, {0, p.r_m, zm0, zm1});
+  if (p.r_m < p.r * (1 - 1e-12)) add("magnet_ring", "air", {p.r_m, p.r, zm0, zm1});
+  add("pole", p.core_material, {0, p.r, zm1, LA});
+  add("shell", p.core_material, {p.r + p.g, p.R_A(), p.x1, LA});
+
+  Coil coil;
+  coil.name = "coil";
+  coil.turns = p.N;
+  coil.current = p.coil_sign * p.current();
+  if (model == CoilModel::Conforming) {
+    coil.region = add("coil", p.coil_material, p.coil_box(x));
+  } else {
+    coil.region = add("coil_band", p.coil_material, p.coil_band());
+    coil.window = p.coil_box(x);
+  }
+  pb.coils.push_back(coil);
+  pb.magnets.push_back({magnet, p.direction});
+
+  // Mesh size defaults (refined by the mesh study in docs/validation.md): the gap carries the
+  // working flux and the force, so it is resolved with several elements across g.
+  pb.mesh.region_size["coil"] = p.g / 6;
+  pb.mesh.region_size["coil_band"] = p.g / 6;
+  return pb;
+}
+
+}  // namespace vca::mesh

@@ -1,0 +1,1 @@
+# postproc: see the issue that builds this module.

@@ -1,0 +1,1 @@
+# solver: see the issue that builds this module.
