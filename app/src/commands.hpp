@@ -1,0 +1,20 @@
+#pragma once
+// Subcommands of the `vca` executable. Each lives in its own cmd_<name>.cpp and registers itself
+// with CLI11; main() dispatches and turns exceptions into exit codes (common/error.hpp).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace vca::app {
+
+/// What a subcommand leaves for main(): the action to run after parsing.
+using Action = std::function<int()>;
+
+// One registration function per subcommand. Each adds its subcommand to @p app and returns a
+// pointer to the action slot that main() runs if that subcommand was chosen.
+void register_mesh(CLI::App& app, Action& action);
+void register_run(CLI::App& app, Action& action);
+
+}  // namespace vca::app

@@ -1,0 +1,57 @@
+// vca: magnetostatic FEA and design verification for cylindrical voice-coil actuators.
+// Exit codes: 0 ok, 2 bad input (case file, table, option), 3 solver failure, 4 internal error.
+#include <csignal>
+#include <cstdio>
+#include <exception>
+
+#include <vca/common/error.hpp>
+#include <vca/common/log.hpp>
+#include <vca/common/output_dir.hpp>
+
+#include "commands.hpp"
+
+namespace {
+extern "C" void on_signal(int sig) {
+  // Ctrl-C during a long sweep: leave no half-written output behind.
+  vca::remove_all_staging_dirs();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vca: axisymmetric magnetostatic FEA and design verification for cylindrical "
+               "voice-coil actuators"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "vca 0.1.0");
+  bool quiet = false, verbose = false;
+  app.add_flag("-q,--quiet", quiet, "Only print errors");
+  app.add_flag("-v,--verbose", verbose, "Print debug messages");
+
+  vca::app::Action action;
+  vca::app::register_run(app, action);
+  vca::app::register_mesh(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : vca::exit_input_error;
+  }
+  vca::log::set_level(quiet ? vca::log::Level::Error
+                            : (verbose ? vca::log::Level::Debug : vca::log::Level::Info));
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    return action ? action() : vca::exit_ok;
+  } catch (const vca::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return vca::exit_input_error;
+  } catch (const vca::SolverError& e) {
+    std::fprintf(stderr, "solver error: %s\n", e.what());
+    return vca::exit_solver_error;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return vca::exit_internal_error;
+  }
+}

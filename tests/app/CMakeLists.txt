@@ -1,0 +1,1 @@
+# tests for app (added by the issue that builds it)

@@ -1,0 +1,1 @@
+# tests for design (added by the issue that builds it)

@@ -1,0 +1,1 @@
+# tests for dynamics (added by the issue that builds it)

@@ -1,0 +1,1 @@
+# tests for postproc (added by the issue that builds it)

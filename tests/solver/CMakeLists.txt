@@ -1,0 +1,1 @@
+# tests for solver (added by the issue that builds it)
