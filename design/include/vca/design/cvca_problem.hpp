@@ -1,0 +1,52 @@
+#pragma once
+// The paper's optimisation problem (section 2.2) as a MooProblem: variables (B_g, J, l_m, l) of
+// Table 1, objectives min (r, g, r_m) by (T5.14)-(T5.16), constraints g6-g8 by (T5.19).
+#include <vca/design/circuit.hpp>
+#include <vca/design/nsga2.hpp>
+
+namespace vca::design {
+
+struct Interval {
+  double lo = 0, hi = 0;
+};
+
+/// Table 1 ranges, SI.
+struct CvcaBounds {
+  Interval B_g{0.0, 2.0};      ///< [T]
+  Interval J{0.0, 6.5e6};      ///< [A/m^2]
+  Interval l_m{0.0, 0.9};      ///< [m]
+  Interval l{0.0, 0.09};       ///< [m]
+};
+
+/// Upper limits of the objectives (r, g, r_m) [m]: the region of interest (T5.19a). The paper's
+/// problem has an unbounded front (r -> infinity as g -> c+, g -> infinity as B_g -> 0), so
+/// without these the population spreads over designs metres to kilometres in size.
+struct ObjectiveLimits {
+  double r = 50e-3, g = 50e-3, r_m = 50e-3;
+};
+
+class CvcaProblem : public MooProblem {
+ public:
+  CvcaProblem(const CircuitSpec& spec, const CvcaBounds& bounds, const ObjectiveLimits& limits = {})
+      : spec_(spec), bounds_(bounds), limits_(limits) {}
+  std::size_t n_var() const override { return 4; }
+  std::size_t n_obj() const override { return 3; }
+  std::vector<double> lower() const override;
+  std::vector<double> upper() const override;
+  /// f = (r, g, r_m) [m]; returns the violation (T5.19) plus the region-of-interest part
+  /// sum_k max(0, (f_k - f_k,max) / 1 mm) (T5.19a).
+  double evaluate(const double* x, double* f) const override;
+
+  /// x = (B_g [T], J [A/m^2], l_m [m], l [m]).
+  static DesignVariables variables(const double* x) { return {x[0], x[1], x[2], x[3]}; }
+  const CircuitSpec& spec() const { return spec_; }
+  const CvcaBounds& bounds() const { return bounds_; }
+  const ObjectiveLimits& limits() const { return limits_; }
+
+ private:
+  CircuitSpec spec_;
+  CvcaBounds bounds_;
+  ObjectiveLimits limits_;
+};
+
+}  // namespace vca::design

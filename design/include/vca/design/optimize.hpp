@@ -1,0 +1,52 @@
+#pragma once
+// `vca optimize`: the paper's section 2.2 end to end. Run NSGA-II on the CVCA problem, turn the
+// final non-dominated set into designs (family rule, stator sizing), select one, round it for
+// manufacture, convert it to a [cvca] geometry and write pareto.csv, optimize.json, pareto.png.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <vca/common/output_dir.hpp>
+#include <vca/design/candidate.hpp>
+#include <vca/design/nsga2.hpp>
+#include <vca/design/paper_check.hpp>
+#include <vca/design/settings.hpp>
+#include <vca/mesh/cvca.hpp>
+
+namespace vca::design {
+
+struct ParetoRow {
+  CircuitDesign design;  ///< inverse model at the (family-ruled) variables
+  StatorSizing stator;   ///< exact thicknesses (not rounded)
+};
+
+struct OptimizeResult {
+  DesignSettings settings;
+  Nsga2Result nsga;
+  std::vector<ParetoRow> front;          ///< feasible non-dominated designs, sorted by g, no duplicates
+  double hv_analytic = 0;                ///< HV of the exact front (T5.29) [m^3]
+  std::size_t generations_to_999 = 0;    ///< first generation with HV >= 99.9 % of the final HV
+  std::size_t evaluations_to_999 = 0;
+  std::size_t selected = 0;              ///< index into front
+  RoundedDesign rounded;                 ///< the selected design after rounding (T5.33)
+  StatorSizing cvca_stator;              ///< stator of the [cvca] geometry
+  mesh::CvcaParams cvca;                 ///< the selected design as a [cvca] geometry
+  Table3Check table3;
+  double wall_s = 0;                     ///< optimiser wall time [s]
+};
+
+/// Run the optimisation. Throws SolverError if no feasible design is found.
+OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observer = {});
+
+std::string pareto_csv_text(const OptimizeResult& res);
+std::string optimize_json_text(const OptimizeResult& res);
+/// The Pareto picture (two projections: r over g, r_m over r) as PNG bytes.
+std::vector<unsigned char> pareto_png(const OptimizeResult& res);
+
+/// Stage pareto.csv, optimize.json and pareto.png in @p out (the caller commits).
+void write_optimize_outputs(const OptimizeResult& res, OutputDir& out);
+
+/// The [cvca] section text (case-file units) of @p p.
+std::string cvca_toml_text(const mesh::CvcaParams& p);
+
+}  // namespace vca::design

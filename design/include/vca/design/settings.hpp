@@ -1,0 +1,67 @@
+#pragma once
+// The [design] section of a case file (docs/case-format.md, "[design]"): every key carries its
+// unit and defaults to the paper's value (sections 2.1-2.2, Tables 1-2). Converted to SI here.
+#include <array>
+#include <map>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include <vca/design/circuit.hpp>
+#include <vca/design/cvca_problem.hpp>
+#include <vca/design/nsga2.hpp>
+#include <vca/mesh/case_file.hpp>
+#include <vca/mesh/cvca.hpp>
+#include <vca/mesh/material_spec.hpp>
+
+namespace vca::design {
+
+enum class SelectionRule {
+  Knee,        ///< min sum of normalised objectives (farthest below the plane of the extremes)
+  Compromise,  ///< min Euclidean distance to the ideal point, normalised objectives
+  Nearest,     ///< nearest front point to select_near_mm (e.g. the paper's Table 3)
+};
+/// How a Pareto design's B_g is fixed along the direction the objectives cannot see
+/// (docs/theory.md 5.5): (g, J, u = l B_g) fix r, g, r_m; B_g only changes P, l, l_m.
+enum class FamilyRule {
+  MinPower,   ///< largest B_g (lowest P), capped at B_limit when P stays within P_max
+  MinMagnet,  ///< smallest B_g (shortest magnet) with P <= P_max
+  None,       ///< keep the optimiser's B_g
+};
+/// The flux the stator is sized for (T5.30).
+enum class StatorFlux {
+  Remanence,     ///< B_r pi r_m^2: the magnet's short-circuit flux, an upper bound of any point on its line
+  WorkingPoint,  ///< B_m pi r_m^2 at the design's working point
+};
+
+struct DesignSettings {
+  std::string file;               ///< case file (for messages)
+  CircuitSpec spec;               ///< H_m, B_m, F, s, c, P_max, N, rho
+  CvcaBounds bounds;              ///< Table 1
+  ObjectiveLimits limits;         ///< region of interest (T5.19a)
+  Nsga2Options nsga;              ///< Table 2 (+ hv_reference [m])
+  std::string magnet_material = "ndfeb_n42";
+  MagnetLine line;                ///< the magnet's demagnetisation line
+  bool working_point_from_line = true;  ///< false: H_m_kA_per_m / B_m_T given in the case
+  std::string core_material = "steel_1010";
+  std::string coil_material = "copper";
+  double B_limit = 1.5;           ///< flux-density limit of the stator iron [T]
+  StatorFlux stator_flux = StatorFlux::Remanence;
+  SelectionRule selection = SelectionRule::Knee;
+  std::array<double, 3> select_near{15e-3, 5e-3, 15e-3};  ///< (r, g, r_m) [m]
+  bool round_to_mm = true;        ///< manufacturing rounding of the selected design (paper, Table 3)
+  FamilyRule family = FamilyRule::MinPower;
+};
+
+/// Read [design] from @p root (absent section: all defaults). The magnet's line comes from
+/// @p materials[magnet_material] (a PermanentMagnet), unless both H_m_kA_per_m and B_m_T are
+/// given. @p cvca (if the case is a [cvca] case) supplies the defaults of N and the materials.
+/// Throws InputError naming the file, key and line.
+DesignSettings read_design_settings(const toml::table& root, const std::string& file,
+                                    const std::map<std::string, mesh::MaterialSpec>& materials,
+                                    const mesh::CvcaParams* cvca = nullptr);
+
+/// The same for a loaded case (its root, base.materials and cvca).
+DesignSettings read_design_settings(const mesh::Case& c);
+
+}  // namespace vca::design

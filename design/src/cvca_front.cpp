@@ -1,0 +1,64 @@
+#include <vca/design/cvca_front.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <vca/common/constants.hpp>
+
+namespace vca::design {
+
+// (T5.29) At fixed g let a = F / (2 pi (g - c)) and u = l B_g. Then (T5.14) r = a/(J u) - g/2,
+// (T5.16) r_m^2 = 2 r u / B_m, (T5.17) P = rho J F (1/B_g + s/u). Both r and r_m fall as J u
+// grows, so the best design pushes J u up until r_m = r (g7 active), i.e. r = 2u/B_m and
+//   J(u) = a / (u (2u/B_m + g/2)),   r = 2u/B_m,
+// and r is smallest for the smallest u (largest J) that respects J <= J_max and P <= P_max:
+//   u* = max(u_J, u_P), u_J the root of (2/B_m) u^2 + (g/2) u - a/J_max = 0,
+//   u_P the root of rho F J(u) (1/B_g + s/u) = P_max (both sides fall with u) with B_g at its
+//   largest admissible value min(B_g,max, -mu0 H_m l_m,max / g, u / l_min).
+std::optional<FrontPoint> cvca_front_point(const CircuitSpec& spec, const CvcaBounds& bounds, double g) {
+  if (!(g > spec.c)) return std::nullopt;
+  const double Gm = -constants::mu0 * spec.H_m;  // g B_g = Gm l_m
+  const double a = spec.F / (2.0 * constants::pi * (g - spec.c));
+  const double Bm = spec.B_m;
+  const double Bg_max = std::min(bounds.B_g.hi, Gm * bounds.l_m.hi / g);
+  if (!(Bg_max > 0) || Bg_max < bounds.B_g.lo || Gm * bounds.l_m.lo / g > Bg_max) return std::nullopt;
+  auto J_of = [&](double u) { return a / (u * (2.0 * u / Bm + 0.5 * g)); };
+  auto P_of = [&](double u) { return spec.rho * spec.F * J_of(u) * (1.0 / Bg_max + spec.s / u); };
+  const double qa = 2.0 / Bm, qb = 0.5 * g, qc = -a / bounds.J.hi;
+  double u = (-qb + std::sqrt(qb * qb - 4.0 * qa * qc)) / (2.0 * qa);
+  bool power_active = false;
+  if (P_of(u) > spec.P_max) {
+    power_active = true;
+    double lo = u, hi = 2.0 * u;
+    while (P_of(hi) > spec.P_max) hi *= 2.0;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (P_of(mid) > spec.P_max ? lo : hi) = mid;
+    }
+    u = hi;
+  }
+  FrontPoint fp;
+  fp.g = g;
+  fp.r = 2.0 * u / Bm;
+  fp.power_active = power_active;
+  fp.var.J = J_of(u);
+  fp.var.B_g = Bg_max;
+  fp.var.l = u / Bg_max;
+  fp.var.l_m = g * Bg_max / Gm;
+  if (fp.var.J < bounds.J.lo || fp.var.l > bounds.l.hi || fp.var.l < bounds.l.lo) return std::nullopt;
+  return fp;
+}
+
+std::vector<double> cvca_reference_front(const CircuitSpec& spec, const CvcaBounds& bounds,
+                                         const ObjectiveLimits& limits, std::size_t samples) {
+  std::vector<double> f;
+  for (std::size_t i = 1; i <= samples; ++i) {
+    const double g = spec.c + (limits.g - spec.c) * static_cast<double>(i) / static_cast<double>(samples);
+    const auto p = cvca_front_point(spec, bounds, g);
+    if (!p || p->r > limits.r || p->r > limits.r_m) continue;
+    f.insert(f.end(), {p->r, p->g, p->r});
+  }
+  return f;
+}
+
+}  // namespace vca::design

@@ -1,0 +1,328 @@
+#include <vca/design/optimize.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <vca/common/csv.hpp>
+#include <vca/common/error.hpp>
+#include <vca/common/log.hpp>
+#include <vca/common/units.hpp>
+#include <vca/design/cvca_front.hpp>
+#include <vca/design/hypervolume.hpp>
+
+#include "raster_plot.hpp"
+
+namespace vca::design {
+
+namespace {
+
+constexpr double mm = units::mm;
+constexpr double mm3 = units::mm3;
+constexpr double Apmm2 = units::A_per_mm2;
+
+// Number of samples of the analytic front for its reference hypervolume: the sampled curve's HV
+// approaches the exact one from below with an error O(1/n); 20000 leaves < 1e-4 (tested).
+constexpr std::size_t analytic_samples = 20000;
+
+}  // namespace
+
+OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observer) {
+  OptimizeResult res;
+  res.settings = s;
+  const CvcaProblem problem(s.spec, s.bounds, s.limits);
+  const auto t0 = std::chrono::steady_clock::now();
+  res.nsga = run_nsga2(problem, s.nsga, observer);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const auto& nr = res.nsga;
+  if (nr.front.empty())
+    throw SolverError(fmt::format(
+        "optimize: no feasible design after {} generations ({} evaluations); smallest constraint "
+        "violation {:.3g}. Check the ranges, F_N, P_max_W and objective_max_mm in [design] of {}",
+        nr.generations, nr.evaluations, *std::min_element(nr.violation.begin(), nr.violation.end()), s.file));
+
+  // Rows: the feasible non-dominated members, sorted by g (then r, r_m), exact duplicates of the
+  // objective vector dropped.
+  std::vector<std::size_t> idx = nr.front;
+  auto obj = [&](std::size_t i, int k) { return nr.f[i * 3 + static_cast<std::size_t>(k)]; };
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    for (int k : {1, 0, 2})
+      if (obj(a, k) != obj(b, k)) return obj(a, k) < obj(b, k);
+    return a < b;
+  });
+  idx.erase(std::unique(idx.begin(), idx.end(),
+                        [&](std::size_t a, std::size_t b) {
+                          return obj(a, 0) == obj(b, 0) && obj(a, 1) == obj(b, 1) && obj(a, 2) == obj(b, 2);
+                        }),
+            idx.end());
+  std::vector<double> f;
+  for (std::size_t i : idx) {
+    const DesignVariables v = apply_family_rule(s, CvcaProblem::variables(&nr.x[i * 4]));
+    ParetoRow row;
+    row.design = evaluate_circuit(s.spec, v);
+    row.stator = size_stator(s, geometry_of(row.design), stator_flux(s, row.design.r_m, s.spec.B_m), false);
+    res.front.push_back(row);
+    f.insert(f.end(), {row.design.r, row.design.g, row.design.r_m});
+  }
+
+  const std::vector<double> ref = s.nsga.hv_reference;
+  res.hv_analytic = hypervolume(cvca_reference_front(s.spec, s.bounds, s.limits, analytic_samples), ref);
+  const double final_hv = nr.hv_history.back();
+  for (std::size_t k = 0; k < nr.hv_history.size(); ++k)
+    if (nr.hv_history[k] >= 0.999 * final_hv) {
+      res.generations_to_999 = k;
+      res.evaluations_to_999 = nr.evaluations_history[k];
+      break;
+    }
+
+  res.selected = select_index(s, f);
+  res.rounded = round_design(s, res.front[res.selected].design);
+  const CircuitGeometry& geo = res.rounded.geo;
+  const double B_m_for_flux = s.round_to_mm ? res.rounded.at_required_J.B_m : s.spec.B_m;
+  res.cvca_stator = size_stator(s, geo, stator_flux(s, geo.r_m, B_m_for_flux), s.round_to_mm);
+  res.cvca = to_cvca_params(s, geo, res.cvca_stator);
+  res.table3 = check_table3(s.spec, s.line, s.bounds);
+  return res;
+}
+
+// ---- pareto.csv -------------------------------------------------------------------------------
+
+std::string pareto_csv_text(const OptimizeResult& res) {
+  CsvTable t;
+  t.columns = {"B_g_T", "J_A_per_mm2", "l_m_mm", "l_mm", "r_mm", "g_mm", "r_m_mm", "F_N", "P_W",
+               "i_w_A", "V_V", "R_ohm", "g6_P_minus_P_max_W", "g7_r_m_minus_r_mm", "g7_minus_r_m_mm",
+               "g8_c_minus_g_mm", "violation", "Phi_Wb", "x1_mm", "x2_mm", "x3_mm", "R_A_mm", "L_A_mm",
+               "selected"};
+  for (std::size_t i = 0; i < res.front.size(); ++i) {
+    const auto& d = res.front[i].design;
+    const auto& st = res.front[i].stator;
+    t.rows.push_back({d.var.B_g, d.var.J / Apmm2, d.var.l_m / mm, d.var.l / mm, d.r / mm, d.g / mm,
+                      d.r_m / mm, d.F, d.P, d.i_w, d.V, d.R, d.c_g6_W, d.c_g7_mm, d.c_g7r_mm, d.c_g8_mm,
+                      d.violation, d.Phi, st.x1 / mm, st.x2 / mm, st.x3 / mm, st.R_A / mm, st.L_A / mm,
+                      i == res.selected ? 1.0 : 0.0});
+  }
+  std::ostringstream os;
+  write_csv(os, t);
+  return os.str();
+}
+
+// ---- optimize.json ----------------------------------------------------------------------------
+
+namespace {
+
+nlohmann::json design_json(const CircuitDesign& d, const StatorSizing& st) {
+  return {{"B_g_T", d.var.B_g},       {"J_A_per_mm2", d.var.J / Apmm2}, {"l_m_mm", d.var.l_m / mm},
+          {"l_mm", d.var.l / mm},     {"r_mm", d.r / mm},               {"g_mm", d.g / mm},
+          {"r_m_mm", d.r_m / mm},     {"F_N", d.F},                     {"P_W", d.P},
+          {"i_w_A", d.i_w},           {"V_V", d.V},                     {"R_ohm", d.R},
+          {"Phi_Wb", d.Phi},          {"g6_P_minus_P_max_W", d.c_g6_W}, {"g7_r_m_minus_r_mm", d.c_g7_mm},
+          {"g8_c_minus_g_mm", d.c_g8_mm}, {"violation", d.violation},
+          {"x1_mm", st.x1 / mm},      {"x2_mm", st.x2 / mm},            {"x3_mm", st.x3 / mm}};
+}
+
+nlohmann::json forward_json(const ForwardResult& f) {
+  return {{"B_g_T", f.B_g}, {"H_m_kA_per_m", f.H_m / units::kA_per_m}, {"B_m_T", f.B_m}, {"F_N", f.F},
+          {"P_W", f.P},     {"i_w_A", f.i_w}, {"V_V", f.V}, {"R_ohm", f.R},
+          {"permeance_coefficient", f.permeance_coefficient}};
+}
+
+nlohmann::json geometry_json(const CircuitGeometry& g) {
+  return {{"r_mm", g.r / mm}, {"g_mm", g.g / mm}, {"r_m_mm", g.r_m / mm}, {"l_m_mm", g.l_m / mm},
+          {"l_mm", g.l / mm}, {"J_A_per_mm2", g.J / Apmm2}};
+}
+
+nlohmann::json cvca_json(const mesh::CvcaParams& p) {
+  return {{"r_mm", p.r / mm},       {"g_mm", p.g / mm},     {"r_m_mm", p.r_m / mm}, {"l_m_mm", p.l_m / mm},
+          {"l_mm", p.l / mm},       {"c_mm", p.c / mm},     {"c_in_mm", p.c_in / mm}, {"s_mm", p.s / mm},
+          {"N", p.N},               {"J_A_per_mm2", p.J / Apmm2}, {"x1_mm", p.x1 / mm},
+          {"x2_mm", p.x2 / mm},     {"x3_mm", p.x3 / mm},   {"x_mm", p.x / mm},
+          {"core_material", p.core_material}, {"magnet_material", p.magnet_material},
+          {"coil_material", p.coil_material}, {"R_A_mm", p.R_A() / mm}, {"L_A_mm", p.L_A() / mm}};
+}
+
+const char* rule_name(SelectionRule r) {
+  switch (r) {
+    case SelectionRule::Knee: return "knee";
+    case SelectionRule::Compromise: return "compromise";
+    default: return "nearest";
+  }
+}
+const char* family_name(FamilyRule r) {
+  switch (r) {
+    case FamilyRule::MinPower: return "min_power";
+    case FamilyRule::MinMagnet: return "min_magnet";
+    default: return "none";
+  }
+}
+
+}  // namespace
+
+std::string cvca_toml_text(const mesh::CvcaParams& p) {
+  auto num = [](double v) { return fmt::format("{:.6g}", v); };
+  std::string s = "[cvca]\n";
+  s += fmt::format("r_mm = {}\ng_mm = {}\nr_m_mm = {}\nl_m_mm = {}\nl_mm = {}\n", num(p.r / mm),
+                   num(p.g / mm), num(p.r_m / mm), num(p.l_m / mm), num(p.l / mm));
+  s += fmt::format("c_mm = {}\nc_in_mm = {}\ns_mm = {}\nN = {}\nJ_A_per_mm2 = {}\n", num(p.c / mm),
+                   num(p.c_in / mm), num(p.s / mm), num(p.N), num(p.J / Apmm2));
+  s += fmt::format("x1_mm = {}\nx2_mm = {}\nx3_mm = {}\nx_mm = {}\n", num(p.x1 / mm), num(p.x2 / mm),
+                   num(p.x3 / mm), num(p.x / mm));
+  return s;
+}
+
+std::string optimize_json_text(const OptimizeResult& res) {
+  const auto& s = res.settings;
+  const auto& nr = res.nsga;
+  nlohmann::json j;
+  j["generations"] = nr.generations;
+  j["evaluations"] = nr.evaluations;
+  j["hypervolume"] = nr.hv_history.back() / mm3;
+  j["hypervolume_unit"] = "mm^3";
+  std::vector<double> hist;
+  for (double h : nr.hv_history) hist.push_back(h / mm3);
+  j["hypervolume_history"] = hist;
+  j["evaluations_history"] = nr.evaluations_history;
+  j["seed"] = s.nsga.seed;
+  j["wall_s"] = res.wall_s;
+  j["converged"] = nr.converged;
+  j["stop_reason"] = nr.stop_reason;
+  j["population"] = s.nsga.population;
+  j["front_size"] = res.front.size();
+  j["hv_reference_mm"] = {s.nsga.hv_reference[0] / mm, s.nsga.hv_reference[1] / mm, s.nsga.hv_reference[2] / mm};
+  j["hypervolume_analytic_front"] = res.hv_analytic / mm3;
+  j["hypervolume_ratio_to_analytic"] = res.hv_analytic > 0 ? nr.hv_history.back() / res.hv_analytic : 0.0;
+  j["generations_to_99_9_percent_hv"] = res.generations_to_999;
+  j["evaluations_to_99_9_percent_hv"] = res.evaluations_to_999;
+
+  j["working_point"] = {{"H_m_kA_per_m", s.spec.H_m / units::kA_per_m},
+                        {"B_m_T", s.spec.B_m},
+                        {"source", s.working_point_from_line ? "maximum-energy point of the magnet's line"
+                                                             : "H_m_kA_per_m, B_m_T from the case"},
+                        {"magnet_material", s.magnet_material},
+                        {"Br_T", s.line.Br},
+                        {"mu_r", s.line.mu_r},
+                        {"Hc_kA_per_m", s.line.Hc() / units::kA_per_m}};
+  j["settings"] = {
+      {"B_g_T_min", s.bounds.B_g.lo}, {"B_g_T_max", s.bounds.B_g.hi},
+      {"J_A_per_mm2_min", s.bounds.J.lo / Apmm2}, {"J_A_per_mm2_max", s.bounds.J.hi / Apmm2},
+      {"l_m_mm_min", s.bounds.l_m.lo / mm}, {"l_m_mm_max", s.bounds.l_m.hi / mm},
+      {"l_mm_min", s.bounds.l.lo / mm}, {"l_mm_max", s.bounds.l.hi / mm},
+      {"F_N", s.spec.F}, {"s_mm", s.spec.s / mm}, {"c_mm", s.spec.c / mm}, {"P_max_W", s.spec.P_max},
+      {"N", s.spec.N}, {"rho_ohm_m", s.spec.rho},
+      {"population", s.nsga.population}, {"crossover_fraction", s.nsga.crossover_fraction},
+      {"function_tolerance", s.nsga.function_tolerance}, {"constraint_tolerance", s.nsga.constraint_tolerance},
+      {"max_generations", s.nsga.max_generations}, {"stall_generations", s.nsga.stall_generations},
+      {"eta_c", s.nsga.eta_c}, {"eta_m", s.nsga.eta_m}, {"mutation_probability", s.nsga.mutation_probability},
+      {"objective_max_mm", {s.limits.r / mm, s.limits.g / mm, s.limits.r_m / mm}},
+      {"B_limit_T", s.B_limit},
+      {"stator_flux", s.stator_flux == StatorFlux::Remanence ? "remanence" : "working_point"},
+      {"selection", rule_name(s.selection)},
+      {"select_near_mm", {s.select_near[0] / mm, s.select_near[1] / mm, s.select_near[2] / mm}},
+      {"round_to_mm", s.round_to_mm}, {"family_rule", family_name(s.family)}};
+
+  const auto& sel = res.front[res.selected];
+  j["selection"] = {{"rule", rule_name(s.selection)}, {"family_rule", family_name(s.family)},
+                    {"round_to_mm", s.round_to_mm}, {"row", res.selected}};
+  j["selected"] = design_json(sel.design, sel.stator);
+  const auto& rd = res.rounded;
+  j["selected_rounded"] = {{"geometry", geometry_json(rd.geo)},
+                           {"J_required_A_per_mm2", rd.J_required / Apmm2},
+                           {"forward_at_design_J", forward_json(rd.at_design_J)},
+                           {"forward_at_required_J", forward_json(rd.at_required_J)},
+                           {"feasible", rd.feasible},
+                           {"note", rd.note}};
+  j["cvca"] = cvca_json(res.cvca);
+  j["cvca_toml"] = cvca_toml_text(res.cvca);
+  j["stator"] = {{"Phi_Wb", res.cvca_stator.Phi}, {"B_core_T", res.cvca_stator.B_core},
+                 {"B_pole_side_T", res.cvca_stator.B_pole_side}, {"B_limit_T", s.B_limit}};
+
+  const auto& t3 = res.table3;
+  j["table3"] = {
+      {"paper", geometry_json(t3.geo)},
+      {"B_g_T_from_force_eq4", t3.B_g_from_force},
+      {"B_g_T_from_ampere_eq5", t3.B_g_from_ampere},
+      {"B_g_T_from_gauss_eq6", t3.B_g_from_gauss},
+      {"P_W_eq13", t3.P},
+      {"H_m_kA_per_m_needed_eq5", t3.H_m_needed / units::kA_per_m},
+      {"B_m_T_needed_eq6", t3.B_m_needed},
+      {"l_m_mm_needed_eq5", t3.l_m_needed / mm},
+      {"r_mm_needed_for_r_m_le_r", t3.r_needed_for_rm_le_r / mm},
+      {"forward_on_magnet_line", forward_json(t3.forward)},
+      {"analytic_front_r_mm_at_table3_g", t3.front_r_at_g / mm},
+      {"selected_minus_table3_mm", {(sel.design.r - t3.geo.r) / mm, (sel.design.g - t3.geo.g) / mm,
+                                    (sel.design.r_m - t3.geo.r_m) / mm}}};
+  return j.dump(2) + "\n";
+}
+
+// ---- pareto.png -------------------------------------------------------------------------------
+
+std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
+  using plot::Color;
+  using plot::Series;
+  using plot::Style;
+  const auto& s = res.settings;
+  const Color front_c{31, 119, 180}, exact_c{40, 40, 40}, sel_c{214, 39, 40}, rnd_c{255, 127, 14},
+      paper_c{44, 160, 44};
+  Series pts{{}, {}, front_c, Style::Dots, 2.2, fmt::format("NSGA-II front ({} designs)", res.front.size())};
+  Series pts2 = pts;
+  pts2.x.clear();
+  for (const auto& row : res.front) {
+    pts.x.push_back(row.design.g / mm);
+    pts.y.push_back(row.design.r / mm);
+    pts2.x.push_back(row.design.r / mm);
+    pts2.y.push_back(row.design.r_m / mm);
+  }
+  pts2.y.clear();
+  for (const auto& row : res.front) pts2.y.push_back(row.design.r_m / mm);
+  Series exact{{}, {}, exact_c, Style::Line, 1.4, "exact front (T5.29), r_m = r"};
+  const auto ef = cvca_reference_front(s.spec, s.bounds, s.limits, 400);
+  for (std::size_t i = 0; i < ef.size() / 3; ++i) {
+    exact.x.push_back(ef[3 * i + 1] / mm);
+    exact.y.push_back(ef[3 * i] / mm);
+  }
+  const auto& d = res.front[res.selected].design;
+  const auto& q = res.rounded.geo;
+  const auto& t3 = res.table3.geo;
+  Series sel{{d.g / mm}, {d.r / mm}, sel_c, Style::Disc, 6, fmt::format("selected ({})", rule_name(s.selection))};
+  Series rnd{{q.g / mm}, {q.r / mm}, rnd_c, Style::Square, 5, "selected, rounded to mm"};
+  Series paper{{t3.g / mm}, {t3.r / mm}, paper_c, Style::Cross, 7, "paper, Table 3"};
+
+  plot::Panel p1;
+  p1.title = "Pareto front: core radius over air gap";
+  p1.xlabel = "air gap g [mm]";
+  p1.ylabel = "core radius r [mm]";
+  p1.series = {exact, pts, sel, rnd, paper};
+
+  plot::Panel p2;
+  p2.title = "Pareto front: magnet radius over core radius";
+  p2.xlabel = "core radius r [mm]";
+  p2.ylabel = "magnet radius r_m [mm]";
+  double hi = 0;
+  for (double v : pts2.x) hi = std::max(hi, v);
+  Series diag{{0, hi * 1.05}, {0, hi * 1.05}, Color{150, 150, 150}, Style::DashedLine, 1.2, "r_m = r (constraint g7)"};
+  Series sel2{{d.r / mm}, {d.r_m / mm}, sel_c, Style::Disc, 6, ""};
+  Series rnd2{{q.r / mm}, {q.r_m / mm}, rnd_c, Style::Square, 5, ""};
+  Series paper2{{t3.r / mm}, {t3.r_m / mm}, paper_c, Style::Cross, 7, ""};
+  pts2.label = "";
+  p2.series = {diag, pts2, sel2, rnd2, paper2};
+
+  bool font_ok = true;
+  auto png = plot::render_png({p1, p2}, 1400, 620, "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", &font_ok);
+  if (!font_ok) log::warn("pareto.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
+  return png;
+}
+
+void write_optimize_outputs(const OptimizeResult& res, OutputDir& out) {
+  out.write_text("pareto.csv", pareto_csv_text(res));
+  out.write_text("optimize.json", optimize_json_text(res));
+  const auto png = pareto_png(res);
+  out.write("pareto.png", [&](std::ostream& os) {
+    os.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  });
+}
+
+}  // namespace vca::design
