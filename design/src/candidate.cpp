@@ -30,6 +30,8 @@ double stator_flux(const DesignSettings& s, double r_m, double B_m) {
 // it must let the coil (length l + s) clear the plate at x = 0 (x3 + l_m >= s, paper_cvca.md),
 // and is made at least x1 so that the flux turning from yoke into plate has the plate's section:
 //   x3 = max(x1, s - l_m).
+// Not sized here: the core (section pi r^2 carries Phi <= B_r pi r_m^2 <= B_r pi r^2, below B_lim
+// for B_r < B_lim; reported as B_core) and the pole's side, which carries B_g itself (T5.6).
 StatorSizing size_stator(const DesignSettings& s, const CircuitGeometry& geo, double Phi, bool round_up_mm) {
   StatorSizing st;
   st.Phi = Phi;
@@ -45,7 +47,6 @@ StatorSizing size_stator(const DesignSettings& s, const CircuitGeometry& geo, do
     st.x3 = up(st.x3);
   }
   st.B_core = Phi / (pi * geo.r * geo.r);
-  st.B_pole_side = Phi / (2.0 * pi * geo.r * geo.l);
   st.R_A = ri + st.x2;
   st.L_A = st.x1 + st.x3 + geo.l_m + geo.l;
   return st;

@@ -14,7 +14,10 @@ namespace vca::design {
 // and r is smallest for the smallest u (largest J) that respects J <= J_max and P <= P_max:
 //   u* = max(u_J, u_P), u_J the root of (2/B_m) u^2 + (g/2) u - a/J_max = 0,
 //   u_P the root of rho F J(u) (1/B_g + s/u) = P_max (both sides fall with u) with B_g at its
-//   largest admissible value min(B_g,max, -mu0 H_m l_m,max / g, u / l_min).
+//   largest admissible value min(B_g,max, -mu0 H_m l_m,max / g).
+// If u* exceeds u_max = B_g l_max (only for g very close to c, where r is metres), u = u_max and
+// J = min(J_max, J_P), J_P = P_max / (rho F (1/B_g + s/u_max)); then r = a/(J u) - g/2 and
+// r_m = sqrt(2 r u / B_m) < r (both still fall with J u, so this is the best design at g).
 std::optional<FrontPoint> cvca_front_point(const CircuitSpec& spec, const CvcaBounds& bounds, double g) {
   if (!(g > spec.c)) return std::nullopt;
   const double Gm = -constants::mu0 * spec.H_m;  // g B_g = Gm l_m
@@ -39,13 +42,24 @@ std::optional<FrontPoint> cvca_front_point(const CircuitSpec& spec, const CvcaBo
   }
   FrontPoint fp;
   fp.g = g;
-  fp.r = 2.0 * u / Bm;
+  const double u_max = Bg_max * bounds.l.hi;
+  if (u > u_max) {
+    u = u_max;
+    const double J_P = spec.P_max / (spec.rho * spec.F * (1.0 / Bg_max + spec.s / u));
+    power_active = J_P < bounds.J.hi;
+    fp.var.J = std::min(bounds.J.hi, J_P);
+    fp.r = a / (fp.var.J * u) - 0.5 * g;
+    if (!(fp.r > 0)) return std::nullopt;
+    fp.r_m = std::sqrt(2.0 * fp.r * u / Bm);
+  } else {
+    fp.r = fp.r_m = 2.0 * u / Bm;
+    fp.var.J = J_of(u);
+  }
   fp.power_active = power_active;
-  fp.var.J = J_of(u);
   fp.var.B_g = Bg_max;
-  fp.var.l = u / Bg_max;
+  fp.var.l = std::min(u / Bg_max, bounds.l.hi);  // min: u_max / Bg_max may round above l_max
   fp.var.l_m = g * Bg_max / Gm;
-  if (fp.var.J < bounds.J.lo || fp.var.l > bounds.l.hi || fp.var.l < bounds.l.lo) return std::nullopt;
+  if (fp.var.J < bounds.J.lo || fp.var.l < bounds.l.lo) return std::nullopt;
   return fp;
 }
 
@@ -55,8 +69,8 @@ std::vector<double> cvca_reference_front(const CircuitSpec& spec, const CvcaBoun
   for (std::size_t i = 1; i <= samples; ++i) {
     const double g = spec.c + (limits.g - spec.c) * static_cast<double>(i) / static_cast<double>(samples);
     const auto p = cvca_front_point(spec, bounds, g);
-    if (!p || p->r > limits.r || p->r > limits.r_m) continue;
-    f.insert(f.end(), {p->r, p->g, p->r});
+    if (!p || p->r > limits.r || p->r_m > limits.r_m) continue;
+    f.insert(f.end(), {p->r, p->g, p->r_m});
   }
   return f;
 }

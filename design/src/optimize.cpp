@@ -237,8 +237,12 @@ std::string optimize_json_text(const OptimizeResult& res) {
                            {"note", rd.note}};
   j["cvca"] = cvca_json(res.cvca);
   j["cvca_toml"] = cvca_toml_text(res.cvca);
-  j["stator"] = {{"Phi_Wb", res.cvca_stator.Phi}, {"B_core_T", res.cvca_stator.B_core},
-                 {"B_pole_side_T", res.cvca_stator.B_pole_side}, {"B_limit_T", s.B_limit}};
+  j["stator"] = {{"Phi_Wb", res.cvca_stator.Phi},
+                 {"flux", s.stator_flux == StatorFlux::Remanence ? "remanence B_r pi r_m^2" : "working point B_m pi r_m^2"},
+                 {"B_core_T", res.cvca_stator.B_core},
+                 {"B_pole_side_T", res.rounded.at_design_J.B_g},
+                 {"B_limit_T", s.B_limit},
+                 {"pole_side_above_limit", res.rounded.at_design_J.B_g > s.B_limit}};
 
   const auto& t3 = res.table3;
   j["table3"] = {

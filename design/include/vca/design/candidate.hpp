@@ -20,7 +20,6 @@ struct StatorSizing {
   double x2 = 0;           ///< shell thickness [m]: sqrt((r+g)^2 + Phi/(pi B_lim)) - (r+g)
   double x3 = 0;           ///< lower yoke height [m]: max(x1, s - l_m)
   double B_core = 0;       ///< axial flux density in the core of radius r: Phi / (pi r^2) [T]
-  double B_pole_side = 0;  ///< radial flux density on the pole's side: Phi / (2 pi r l) [T]
   double R_A = 0, L_A = 0; ///< outer radius and total height [m]
 };
 StatorSizing size_stator(const DesignSettings& s, const CircuitGeometry& geo, double Phi, bool round_up_mm);
