@@ -1,1 +1,13 @@
-# bench: see the issue that builds this module.
+# Benchmarks (not tests): run them by hand, record results in docs/performance.md.
+#   ./build/bench/bench_mesh
+find_package(benchmark REQUIRED)
+
+function(vca_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${name})
+endfunction()
+
+vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)

@@ -47,6 +47,11 @@ std::vector<std::string> split(const std::string& line) {
 CsvTable read_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), "", 0, "cannot open file");
+  return parse_csv(in, file.string());
+}
+
+CsvTable parse_csv(std::istream& in, const std::string& source) {
+  const std::filesystem::path file(source);
   CsvTable t;
   std::string line;
   int lineno = 0;

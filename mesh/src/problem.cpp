@@ -35,6 +35,7 @@ Box Problem::model_box() const {
 
 void Problem::finalise(const std::string& file) {
   if (regions.empty()) throw InputError(file, "region", 0, "the problem has no regions");
+  check_region_geometry(*this, file);
   for (std::size_t i = 0; i < regions.size(); ++i) {
     const Region& r = regions[i];
     const std::string key = fmt::format("region '{}'", r.name);

@@ -1,1 +1,4 @@
-# tests for app (added by the issue that builds it)
+# End-to-end tests of the `vca` executable: exit codes, outputs, no half-written output on error.
+vca_add_gtest(test_app SOURCES test_cli.cpp DEPS vca::common nlohmann_json::nlohmann_json LABEL case)
+target_compile_definitions(test_app PRIVATE VCA_EXE="$<TARGET_FILE:vca>")
+add_dependencies(test_app vca)

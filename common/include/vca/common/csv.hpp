@@ -3,6 +3,7 @@
 // names (each with its unit, e.g. x_mm, F_N), then numeric rows, comma-separated, '#' comments
 // allowed before the header when reading.
 #include <filesystem>
+#include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ struct CsvTable {
 
 /// Read a numeric CSV; throws InputError (file, line) on malformed content.
 CsvTable read_csv(const std::filesystem::path& file);
+/// The same from a stream; @p source names it in error messages.
+CsvTable parse_csv(std::istream& in, const std::string& source);
 
 /// Write @p table with full double precision (%.17g is not needed for reports; 10 significant
 /// digits keep 1e-10 relative, far below every tolerance).

@@ -50,7 +50,8 @@ struct Region {
   std::string material;     ///< key into Problem::materials
   Polygon boundary;         ///< CCW [m]
   double mesh_size = 0;     ///< target element size inside [m]; 0 = the global size
-  bool exact_arcs = false;  ///< true if the boundary contains discretised arcs (areas not exact)
+  bool has_arcs = false;    ///< true if the boundary contains discretised arcs (areas not exact)
+  bool moves = false;       ///< generic cases: translated by the coil position x along z
 };
 
 }  // namespace vca::mesh

@@ -19,6 +19,7 @@ struct Coil {
   /// If set, the coil's true cross-section is this box inside `region` (a band of air that the
   /// coil travels in, meshed once for a whole sweep); elements are clipped against it.
   std::optional<Box> window;
+  bool moves = false;        ///< generic cases: the window moves with the position x
   double area = 0;           ///< cross-section [m^2] (window, or region); set by finalise()
   /// Gross current density J = N I / A [A/m^2].
   double current_density() const { return turns * current / area; }
@@ -45,6 +46,8 @@ struct BoundarySpec {
   double radius = 0;
   /// Rectangle: the domain box; r0 must be 0 [m]. Unset = automatic.
   std::optional<Box> box;
+  /// Semicircle: centre on the axis [m]; unset = the middle of the model's z extent.
+  std::optional<double> center_z;
   double padding_factor = 3.0;  ///< automatic size = factor x the model's half-diagonal
   double shell_ratio = 1.5;     ///< Open: r_out / r_in
   double B0 = 0;                ///< UniformField: axial flux density [T]
@@ -58,6 +61,11 @@ struct MeshControls {
   double max_segment_deg = 5; ///< arc discretisation [deg]
   int order = 2;              ///< element order 1 or 2
   std::map<std::string, double> region_size;  ///< per-region size [m]
+  struct Refine {
+    Box box;
+    double size = 0;  ///< [m]
+  };
+  std::vector<Refine> refine;  ///< local size inside boxes [m]
 };
 
 struct Problem {
@@ -76,5 +84,8 @@ struct Problem {
   /// Link coils to their polygons and check the description; throws InputError naming @p file.
   void finalise(const std::string& file);
 };
+
+/// Simple polygons, disjoint interiors (shared edges allowed). Throws InputError naming @p file.
+void check_region_geometry(const Problem& problem, const std::string& file);
 
 }  // namespace vca::mesh

@@ -1,0 +1,54 @@
+// The vca command line: --help, exit codes and the outputs named in the issues.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "cli_fixture.hpp"
+
+using namespace vca::test;
+
+TEST(Cli, HelpListsSubcommands) {
+  const auto r = run_vca("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("mesh"), std::string::npos);
+  EXPECT_NE(r.output.find("run"), std::string::npos);
+}
+
+TEST(Cli, UnknownOptionIsInputError) {
+  EXPECT_EQ(run_vca("mesh --frobnicate").code, 2);
+  EXPECT_EQ(run_vca("").code, 2);
+}
+
+TEST(Cli, MeshWritesVtuAndJson) {
+  const auto dir = fresh_dir("cli_mesh");
+  const auto r = run_vca("mesh " + source("cases/paper_cvca.toml") + " --x 10 -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_TRUE(std::filesystem::exists(dir / "mesh.vtu"));
+  const auto j = read_json(dir / "mesh.json");
+  EXPECT_GT(j["triangles"].get<int>(), 1000);
+  EXPECT_GT(j["nodes"].get<int>(), j["triangles"].get<int>());
+  EXPECT_GE(j["min_angle_deg"].get<double>(), 20.7 - 1e-6);
+  EXPECT_DOUBLE_EQ(j["x_mm"].get<double>(), 10.0);
+  bool found_coil = false;
+  for (const auto& reg : j["regions"]) {
+    EXPECT_TRUE(reg.contains("area_mm2") && reg.contains("volume_mm3") && reg.contains("triangles"));
+    if (reg["name"] == "coil") {
+      found_coil = true;
+      EXPECT_NEAR(reg["area_mm2"].get<double>(), 3.0 * 71.0, 1e-9 * 213);
+    }
+  }
+  EXPECT_TRUE(found_coil);
+}
+
+TEST(Cli, BadCaseExitsTwoAndWritesNothing) {
+  const auto bad = std::filesystem::path(::testing::TempDir()) / "cli_bad.toml";
+  std::ofstream(bad) << "[cvca]\nr_mm = 15\ng_mm = -5\n";
+  const auto dir = fresh_dir("cli_bad_out");
+  const auto r = run_vca("mesh " + bad.string() + " -o " + dir.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cli_bad.toml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cvca.g_mm"), std::string::npos) << r.output;
+  expect_no_output(dir);
+  EXPECT_EQ(run_vca("mesh /nonexistent/case.toml -o " + dir.string()).code, 2);
+  expect_no_output(dir);
+}
