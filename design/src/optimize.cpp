@@ -171,6 +171,8 @@ std::string cvca_toml_text(const mesh::CvcaParams& p) {
                    num(p.c_in / mm), num(p.s / mm), num(p.N), num(p.J / Apmm2));
   s += fmt::format("x1_mm = {}\nx2_mm = {}\nx3_mm = {}\nx_mm = {}\n", num(p.x1 / mm), num(p.x2 / mm),
                    num(p.x3 / mm), num(p.x / mm));
+  s += fmt::format("core_material = \"{}\"\nmagnet_material = \"{}\"\ncoil_material = \"{}\"\n", p.core_material,
+                   p.magnet_material, p.coil_material);
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include <vca/common/error.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/design/optimize.hpp>
+#include <vca/mesh/case_file.hpp>
 
 using namespace vca::design;
 namespace fs = std::filesystem;
@@ -147,4 +148,27 @@ TEST(OptimizeOutputs, ImpossibleProblemThrowsAndWritesNothing) {
       },
       vca::SolverError);
   EXPECT_FALSE(fs::exists(dir / "pareto.csv"));
+}
+
+TEST(OptimizeOutputs, CvcaSectionLoadsAsACase) {
+  // The [cvca] text of optimize.json is a valid case for `vca mesh`/`vca run`: load_case reads it
+  // back to the same geometry (and its own checks, e.g. x3 + l_m >= s, pass).
+  const auto& r = result();
+  const auto dir = temp_dir("case");
+  fs::create_directories(dir);
+  const fs::path file = dir / "selected.toml";
+  {
+    std::ofstream out(file);
+    out << "[case]\nname = \"selected\"\n\n" << cvca_toml_text(r.cvca);
+  }
+  const auto c = vca::mesh::load_case(file);
+  ASSERT_TRUE(c.cvca);
+  const auto& p = *c.cvca;
+  for (auto [a, b] : {std::pair{p.r, r.cvca.r}, {p.g, r.cvca.g}, {p.r_m, r.cvca.r_m}, {p.l_m, r.cvca.l_m},
+                      {p.l, r.cvca.l}, {p.c, r.cvca.c}, {p.s, r.cvca.s}, {p.x1, r.cvca.x1}, {p.x2, r.cvca.x2},
+                      {p.x3, r.cvca.x3}, {p.J, r.cvca.J}, {p.N, r.cvca.N}})
+    EXPECT_NEAR(a, b, 1e-6 * std::abs(b));
+  // The coil current of the loaded case is the rounded design's (T5.11).
+  EXPECT_NEAR(p.current(), r.rounded.at_required_J.i_w, 1e-6 * r.rounded.at_required_J.i_w);
+  fs::remove_all(dir);
 }
