@@ -1,5 +1,6 @@
 # Benchmarks (not tests): run them by hand, record results in docs/performance.md.
 #   ./build/bench/bench_mesh
+#   ./build/bench/bench_optimize [quick]
 find_package(benchmark REQUIRED)
 
 function(vca_add_bench name)
@@ -11,3 +12,8 @@ function(vca_add_bench name)
 endfunction()
 
 vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
+
+# NSGA-II on the paper's problem; pagmo 2 only here, as an independent cross-check on ZDT.
+#   ./build/bench/bench_optimize [quick]
+find_package(pagmo REQUIRED)
+vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::pagmo)

@@ -134,19 +134,22 @@ CircuitGeometry geometry_of(const CircuitDesign& d) {
   return {d.r, d.g, d.r_m, d.var.l_m, d.var.l, d.var.J};
 }
 
-// (T5.33) Round, then solve (T5.4) for J at the forward B_g: J = F / (2 pi (r + g/2) l (g - c) B_g).
+// (T5.33) Round r, r_m, l, l_m up (more core, magnet and pole: more force) and g to the nearest
+// millimetre (both ways trade coil window against gap flux), keeping r_m <= r and g > c; then
+// solve (T5.4) for J at the forward B_g: J = F / (2 pi (r + g/2) l (g - c) B_g).
 RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   RoundedDesign rd;
   const double mm = units::mm;
   auto rnd = [&](double x) { return std::round(x / mm) * mm; };
+  auto up = [&](double x) { return std::ceil(x / mm - 1e-9) * mm; };
   CircuitGeometry geo = geometry_of(d);
   if (s.round_to_mm) {
-    geo.r = std::max(mm, rnd(d.r));
-    geo.r_m = std::clamp(rnd(d.r_m), mm, geo.r);
+    geo.r = std::max(mm, up(d.r));
+    geo.r_m = std::clamp(up(d.r_m), mm, geo.r);
     geo.g = rnd(d.g);
     if (!(geo.g > s.spec.c)) geo.g = (std::floor(s.spec.c / mm + 1e-9) + 1.0) * mm;
-    geo.l = std::max(mm, rnd(d.var.l));
-    geo.l_m = std::max(mm, rnd(d.var.l_m));
+    geo.l = std::max(mm, up(d.var.l));
+    geo.l_m = std::max(mm, up(d.var.l_m));
   }
   rd.at_design_J = forward_circuit(s.spec, s.line, geo);
   const double k = 2.0 * pi * (geo.r + 0.5 * geo.g) * geo.l * (geo.g - s.spec.c) * rd.at_design_J.B_g;

@@ -36,8 +36,8 @@ DesignVariables apply_family_rule(const DesignSettings& s, const DesignVariables
 /// (T5.31). Points outside s.limits are ignored unless all are outside. Throws std::invalid_argument if f is empty.
 std::size_t select_index(const DesignSettings& s, const std::vector<double>& f);
 
-/// The selected design after the paper's manufacturing rounding (T5.33): r, g, r_m, l, l_m to
-/// whole millimetres (r_m <= r, g > c kept), then the forward circuit (T5.28) gives B_g, the
+/// The selected design after the paper's manufacturing rounding (T5.33): r, r_m, l, l_m up and g
+/// to the nearest whole millimetre (r_m <= r, g > c kept), then the forward circuit (T5.28) gives B_g, the
 /// working point and F at the design's J; J_required is the current density that gives F = F_N
 /// there (rounded up to 0.1 A/mm^2 when round_to_mm).
 struct RoundedDesign {
