@@ -1,0 +1,90 @@
+#pragma once
+// All parameters of the time-domain model, in SI, as parsed from the [dynamics] section of a case
+// file (docs/case-format.md, "[dynamics]"). Defaults are the paper's Table 4 and section 5.5.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include <vca/dynamics/amplifier.hpp>
+#include <vca/dynamics/signal.hpp>
+#include <vca/dynamics/tables.hpp>
+#include <vca/dynamics/thermal.hpp>
+
+namespace vca::mesh {
+struct CvcaParams;
+}
+
+namespace vca::dynamics {
+
+/// The coil EMF and force.                                   docs/theory.md (T6.6)-(T6.8)
+enum class EmfModel {
+  Paper,             ///< E = R I + k_B v + L dI/dt (22), F = K I (24), as printed
+  EnergyConsistent,  ///< E = R I + k_B v + d(L I)/dt, F = K I + (1/2) L'(x) I^2
+};
+
+struct MechanicalParams {
+  double m = 523.8e-3;    ///< moving mass [kg] (Table 4: 523.8 g)
+  double c = 9.622;       ///< viscous damping [N s/m] (Table 4)
+  double k_s = 62.938;    ///< spring constant [N/m] (Table 4 prints the unit as N s/m)
+  double x_min = 0.0;     ///< lower end stop [m] (Table 4: 0 mm)
+  double x_max = 65e-3;   ///< upper end stop [m] (Table 4: 65 mm)
+  std::optional<double> k_B;  ///< constant back-EMF constant [V s/m]; unset: k_B(x) = K(x)
+};
+
+/// Digital lead controller C(z) = gain (z - zero)/(z - pole), paper section 5.5.
+struct ControllerParams {
+  bool closed_loop = true;  ///< false: the input signal is the command voltage itself
+  double gain = 2.5372;     ///< [V/mm]: the input is the position error in millimetres
+  double zero = 0.9882;
+  double pole = 0.4212;
+  double Ts = 1e-3;         ///< sample time [s] (the paper gives none)
+  double u_max = 1.1;       ///< command saturation [V] (paper: +-1.1 V)
+  int adc_bits = 0;         ///< 0: ideal position sensor; 12 for the STM32's ADC
+  double adc_range = 100e-3;  ///< potentiometer full scale [m] (paper: 100 mm)
+  int dac_bits = 0;         ///< 0: ideal DAC; 12 for the STM32's DAC over [-dac_fs, +dac_fs]
+  double dac_full_scale = 1.1;  ///< [V]
+  double noise_sigma = 0.0; ///< sensor noise, Gaussian, standard deviation [m]
+  std::uint64_t seed = 1;   ///< noise seed (runs are bit-for-bit reproducible)
+};
+
+struct SimOptions {
+  double duration = 2.0;    ///< [s]
+  double rtol = 1e-6;       ///< relative error tolerance of the integrator
+  int output_every = 1;     ///< write every n-th sample instant to sim.csv
+};
+
+struct DynamicsParams {
+  MechanicalParams mech;
+  AmplifierParams amp;
+  ThermalParams thermal;
+  ControllerParams ctrl;
+  SimOptions sim;
+  EmfModel emf = EmfModel::Paper;
+  InductanceKind L_kind = InductanceKind::Auto;
+  Signal input;             ///< reference [m] (closed loop) or command [V] (open loop)
+  LoadForce load;           ///< F_E(t) [N]
+  double x0 = 0.0;          ///< initial position [m]
+  double T0 = 298.15;       ///< initial coil temperature [K]
+  std::filesystem::path tables_csv;  ///< absolute path, empty if the case names none
+
+  /// The paper's set-up: Table 4, the 50 mm step, T_inf = T0 = 25 C, F_E = 0.
+  static DynamicsParams paper_defaults();
+};
+
+/// Parse the [dynamics] section of @p root (the case file's document) strictly: every key is
+/// checked and unknown keys are errors (InputError with file, key, line). A missing section gives
+/// the paper defaults. The coil diameter comes from @p cvca (2 x outer coil radius) if given,
+/// else from dynamics.thermal.coil_diameter_mm. Relative paths are resolved against the case
+/// file's folder.
+DynamicsParams parse_dynamics(const toml::table& root, const std::filesystem::path& case_file,
+                              const mesh::CvcaParams* cvca = nullptr);
+
+/// The coil's outer radius from a raw [cvca] table, with CvcaParams' defaults for missing keys
+/// (r_mm, g_mm, c_mm, c_in_mm), for use before load_case() is available. Nothing is validated
+/// here: the [cvca] section belongs to the mesh module.
+std::optional<double> coil_outer_radius_from_toml(const toml::table& root);
+
+}  // namespace vca::dynamics

@@ -1,0 +1,100 @@
+#include <vca/dynamics/tables.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include <vca/common/csv.hpp>
+#include <vca/common/error.hpp>
+#include <vca/common/units.hpp>
+
+namespace vca::dynamics {
+
+ActuatorTables ActuatorTables::from_columns(std::string source, std::vector<double> x_m,
+                                            std::vector<double> K_N_per_A, std::vector<double> L_H,
+                                            std::string L_column) {
+  ActuatorTables t;
+  t.source = std::move(source);
+  if (x_m.size() < 2)
+    throw InputError(t.source, "x_mm", 0, fmt::format("need at least 2 rows, got {}", x_m.size()));
+  // Data rows start on line 2 when the file has no comment lines; read_tables passes exact lines.
+  t.x = std::move(x_m);
+  t.K = std::move(K_N_per_A);
+  t.L = std::move(L_H);
+  t.L_column = std::move(L_column);
+  t.K_of_x = Pchip(t.x, t.K);
+  t.L_of_x = Pchip(t.x, t.L);
+  return t;
+}
+
+ActuatorTables ActuatorTables::constant(double K_N_per_A, double L_H, double x0, double x1) {
+  return from_columns("(constant K, L)", {x0, x1}, {K_N_per_A, K_N_per_A}, {L_H, L_H}, "L_H");
+}
+
+namespace {
+// Line number of data row i in the file (read_csv drops comments and blank lines, so count).
+std::vector<int> data_lines(const std::filesystem::path& file) {
+  std::vector<int> lines;
+  std::FILE* f = std::fopen(file.string().c_str(), "r");
+  if (f == nullptr) return lines;
+  char buf[4096];
+  int lineno = 0;
+  bool header = false;
+  while (std::fgets(buf, sizeof buf, f) != nullptr) {
+    ++lineno;
+    std::string s(buf);
+    const auto b = s.find_first_not_of(" \t\r\n");
+    if (b == std::string::npos || s[b] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    lines.push_back(lineno);
+  }
+  std::fclose(f);
+  return lines;
+}
+}  // namespace
+
+ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kind) {
+  const std::string src = file.string();
+  const CsvTable csv = read_csv(file);
+  const std::vector<int> lines = data_lines(file);
+  auto line_of = [&](std::size_t i) { return i < lines.size() ? lines[i] : 0; };
+
+  std::string L_col;
+  switch (kind) {
+    case InductanceKind::Incremental: L_col = "L_inc_mH"; break;
+    case InductanceKind::Apparent: L_col = "L_app_mH"; break;
+    case InductanceKind::Auto:
+      if (csv.column("L_inc_mH") >= 0)
+        L_col = "L_inc_mH";
+      else if (csv.column("L_app_mH") >= 0)
+        L_col = "L_app_mH";
+      else
+        throw InputError(src, "L_inc_mH", 1,
+                         "required column is missing (need L_inc_mH or L_app_mH)");
+      break;
+  }
+  const auto x_mm = csv.values("x_mm", src);
+  const auto K = csv.values("K_N_per_A", src);
+  const auto L_mH = csv.values(L_col, src);
+  if (x_mm.size() < 2)
+    throw InputError(src, "x_mm", line_of(0), fmt::format("need at least 2 data rows, got {}", x_mm.size()));
+  std::vector<double> x(x_mm.size()), L(x_mm.size());
+  for (std::size_t i = 0; i < x_mm.size(); ++i) {
+    if (i > 0 && !(x_mm[i] > x_mm[i - 1]))
+      throw InputError(src, "x_mm", line_of(i),
+                       fmt::format("x must be strictly increasing ({} mm after {} mm)", x_mm[i],
+                                   x_mm[i - 1]));
+    if (!(L_mH[i] > 0))
+      throw InputError(src, L_col, line_of(i),
+                       fmt::format("inductance must be positive (got {} mH)", L_mH[i]));
+    x[i] = x_mm[i] * units::mm;
+    L[i] = L_mH[i] * units::mH;
+  }
+  return ActuatorTables::from_columns(src, std::move(x), K, std::move(L), L_col);
+}
+
+}  // namespace vca::dynamics

@@ -1,0 +1,70 @@
+#include <vca/dynamics/thermal.hpp>
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <vca/common/constants.hpp>
+#include <vca/common/error.hpp>
+
+namespace vca::dynamics {
+
+// Incropera, DeWitt, Bergman, Lavine, "Fundamentals of Heat and Mass Transfer", Wiley,
+// Appendix A, Table A.4 (air at 1 atm), rows 250-500 K, as in ../shared/data/air_properties.csv.
+const std::array<AirRow, 6>& air_table() {
+  static const std::array<AirRow, 6> rows{{
+      {250, 1.144e-05, 0.0223, 1.59e-05, 0.720},
+      {300, 1.589e-05, 0.0263, 2.25e-05, 0.707},
+      {350, 2.092e-05, 0.0300, 2.99e-05, 0.700},
+      {400, 2.641e-05, 0.0338, 3.83e-05, 0.690},
+      {450, 3.239e-05, 0.0373, 4.72e-05, 0.686},
+      {500, 3.879e-05, 0.0407, 5.67e-05, 0.684},
+  }};
+  return rows;
+}
+
+AirProperties air_properties(double T_K) {
+  const auto& t = air_table();
+  if (!(T_K >= t.front().T_K && T_K <= t.back().T_K))
+    throw SolverError(fmt::format(
+        "film temperature {:.1f} K ({:.1f} C) is outside the air-property table ({}-{} K): the "
+        "coil is far hotter (or colder) than the model's data cover",
+        T_K, T_K - 273.15, t.front().T_K, t.back().T_K));
+  std::size_t i = 0;
+  while (i + 2 < t.size() && T_K > t[i + 1].T_K) ++i;
+  const double w = (T_K - t[i].T_K) / (t[i + 1].T_K - t[i].T_K);
+  auto lerp = [w](double a, double b) { return a + w * (b - a); };
+  return {lerp(t[i].k_W_mK, t[i + 1].k_W_mK), lerp(t[i].nu_m2_s, t[i + 1].nu_m2_s),
+          lerp(t[i].alpha_m2_s, t[i + 1].alpha_m2_s), lerp(t[i].Pr, t[i + 1].Pr)};
+}
+
+double churchill_chu_nusselt(double Ra, double Pr) {
+  const double den = std::pow(1.0 + std::pow(0.559 / Pr, 9.0 / 16.0), 8.0 / 27.0);
+  const double s = 0.6 + 0.387 * std::cbrt(std::sqrt(Ra)) / den;  // Ra^(1/6)
+  return s * s;
+}
+
+double coil_resistance(const ThermalParams& p, double T_c) {
+  return p.R0 * (1.0 + p.alpha_R * (T_c - p.T_ref));
+}
+
+// (28)-(32): film temperature, beta = 1/T_f (ideal gas), Rayleigh number on |T_c - T_inf|
+// (the correlation is symmetric in the sign of the temperature difference), h = k Nu / D.
+double convection_coefficient(const ThermalParams& p, double T_c) {
+  const double T_f = 0.5 * (T_c + p.T_inf);
+  const AirProperties air = air_properties(T_f);
+  const double beta = 1.0 / T_f;
+  const double Ra = constants::g_n * beta * std::abs(T_c - p.T_inf) * p.D * p.D * p.D /
+                    (air.alpha * air.nu);
+  return air.k / p.D * churchill_chu_nusselt(Ra, air.Pr);
+}
+
+// (33) corrected: the exposed lateral area pi D x of the coil, not the printed pi D^2 x / 4
+// (a volume). docs/theory.md (T6.14).
+double convective_heat(const ThermalParams& p, double T_c, double x) {
+  const double A = constants::pi * p.D * std::max(0.0, x + p.x_offset);
+  if (A == 0.0) return 0.0;
+  return convection_coefficient(p, T_c) * A * (T_c - p.T_inf);
+}
+
+}  // namespace vca::dynamics
