@@ -27,7 +27,8 @@ enum class AmplifierModel {
 struct AmplifierParams {
   AmplifierModel model = AmplifierModel::Circuit;
   double R1 = 10e3;       ///< stage 1 input [ohm]
-  double R3 = 16983.0;    ///< stage 1 feedback [ohm]: 1.7 R1 R5 R8 / (R7 + R8) for DC gain 1.7 A/V
+  double R3 = 1.7 * 10e3 * 1e3 * 1.0 / 1001.0;  ///< stage 1 feedback [ohm] = 1.7 R1 R5 R8/(R7+R8)
+                                                ///< = 16983.017 ohm: DC gain exactly 1.7 A/V
   double C2 = 150e-12;    ///< stage 1 feedback capacitor [F]: pole 1/(2 pi R3 C2) = 62.5 kHz
   double R5 = 1e3;        ///< stage 2 command input [ohm]
   double R6 = 330e3;      ///< stage 2 PI proportional part [ohm]

@@ -1,0 +1,153 @@
+#include <vca/dynamics/report.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <vca/common/csv.hpp>
+#include <vca/common/units.hpp>
+#include <vca/dynamics/plot_png.hpp>
+
+namespace vca::dynamics {
+
+namespace {
+const char* signal_name(SignalKind k) {
+  switch (k) {
+    case SignalKind::Step: return "step";
+    case SignalKind::Ramp: return "ramp";
+    case SignalKind::Sine: return "sine";
+    case SignalKind::Chirp: return "chirp";
+    case SignalKind::Steps: return "steps";
+    case SignalKind::Piecewise: return "piecewise";
+  }
+  return "?";
+}
+
+nlohmann::json opt(const std::optional<double>& v, double scale = 1.0) {
+  return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
+}
+}  // namespace
+
+StepMetrics position_metrics(const DynamicsParams& p, const SimResult& r) {
+  std::vector<double> t, x;
+  t.reserve(r.samples.size());
+  x.reserve(r.samples.size());
+  for (const auto& s : r.samples) t.push_back(s.t), x.push_back(s.x);
+  const double ref = r.samples.empty() ? 0.0 : (p.ctrl.closed_loop ? r.samples.back().x_ref : x.back());
+  StepMetrics m;
+  if (p.ctrl.closed_loop && p.input.kind == SignalKind::Step) {
+    m = step_metrics(t, x, p.input.t_start, p.x0, ref);
+  } else {
+    m.final_value = x.empty() ? 0.0 : x.back();
+    m.steady_state_error = p.ctrl.closed_loop ? ref - m.final_value : 0.0;
+  }
+  return m;
+}
+
+std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, const SimResult& r) {
+  using nlohmann::json;
+  const StepMetrics m = position_metrics(p, r);
+  json j;
+  j["input_type"] = signal_name(p.input.kind);
+  j["loop"] = p.ctrl.closed_loop ? "closed" : "open";
+  j["duration_s"] = p.sim.duration;
+  j["rise_time_s"] = opt(m.rise_time);
+  j["overshoot_pct"] = opt(m.overshoot_pct);
+  j["settling_time_s"] = opt(m.settling_time);
+  j["final_position_mm"] = m.final_value / units::mm;
+  j["steady_state_error_mm"] = p.ctrl.closed_loop ? json(m.steady_state_error / units::mm) : json(nullptr);
+  j["peak_current_A"] = r.peak_current;
+  j["peak_amplifier_voltage_V"] = r.peak_amplifier_voltage;
+  j["peak_coil_voltage_V"] = r.peak_coil_voltage;
+  double peak_cmd = 0;
+  for (const auto& s : r.samples) peak_cmd = std::max(peak_cmd, std::abs(s.V_cmd));
+  j["peak_command_V"] = peak_cmd;
+  j["final_temperature_C"] = r.final_state[idx::T] - units::celsius_offset;
+  j["max_temperature_C"] = r.max_temperature - units::celsius_offset;
+  j["final_resistance_ohm"] = coil_resistance(p.thermal, r.final_state[idx::T]);
+  const EnergyAccount& e = r.energy;
+  const double elec = e.W_in - e.W_joule - e.W_act - e.dW_mag + e.W_rel;
+  const double mech = e.W_act - e.dW_kin - e.dW_spring - e.W_damp - e.W_load - e.W_impact;
+  j["energy_J"] = {{"electrical_input", e.W_in},       {"joule", e.W_joule},
+                   {"actuator_work", e.W_act},          {"magnetic_stored_change", e.dW_mag},
+                   {"reluctance_defect", e.W_rel},      {"kinetic_change", e.dW_kin},
+                   {"spring_change", e.dW_spring},      {"damping", e.W_damp},
+                   {"load", e.W_load},                  {"impact_loss", e.W_impact},
+                   {"heat_to_air", e.W_conv},           {"coil_heat_change", e.dW_heat},
+                   {"electrical_residual", elec},       {"mechanical_residual", mech}};
+  j["integrator"] = {{"method", "RODAS (Rosenbrock 4(3), L-stable)"},
+                     {"rtol", p.sim.rtol},
+                     {"steps", r.stats.steps},
+                     {"rejected", r.stats.rejected},
+                     {"events", r.stats.events},
+                     {"rhs_evaluations", r.stats.rhs_evals},
+                     {"h_min_s", r.stats.h_min},
+                     {"h_max_s", r.stats.h_max}};
+  j["tables"] = {{"source", tables.source},
+                 {"inductance_column", tables.L_column},
+                 {"x_min_mm", tables.x_lo() / units::mm},
+                 {"x_max_mm", tables.x_hi() / units::mm},
+                 {"K_min_N_per_A", tables.K_of_x.min_value()},
+                 {"K_max_N_per_A", tables.K_of_x.max_value()},
+                 {"L_min_mH", tables.L_of_x.min_value() / units::mH},
+                 {"L_max_mH", tables.L_of_x.max_value() / units::mH}};
+  if (p.amp.model == AmplifierModel::Circuit) {
+    const double R = p.thermal.R0;
+    j["amplifier"] = {
+        {"model", "circuit"},
+        {"dc_gain_A_per_V", p.amp.dc_gain()},
+        {"bandwidth_at_L_min_Hz", amplifier_bandwidth_Hz(p.amp, R, tables.L_of_x.min_value())},
+        {"bandwidth_at_L_max_Hz", amplifier_bandwidth_Hz(p.amp, R, tables.L_of_x.max_value())}};
+  } else {
+    j["amplifier"] = {{"model", "ideal"}, {"dc_gain_A_per_V", p.amp.ideal_gain}};
+  }
+  return j.dump(2) + "\n";
+}
+
+void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
+                      const SimResult& r) {
+  CsvTable csv;
+  csv.columns = {"t_s",     "x_mm",     "v_m_per_s", "I_A",       "V_cmd_V",   "E_V",
+                 "T_coil_C", "R_ohm",   "F_N",       "x_ref_mm",  "x_meas_mm", "V_amp_V",
+                 "F_load_N", "K_N_per_A", "L_mH",    "at_stop"};
+  csv.rows.reserve(r.samples.size());
+  for (const auto& s : r.samples)
+    csv.rows.push_back({s.t, s.x / units::mm, s.v, s.I, s.V_cmd, s.E, s.T - units::celsius_offset,
+                        s.R, s.F, p.ctrl.closed_loop ? s.x_ref / units::mm : 0.0,
+                        s.x_meas / units::mm, s.V_o, s.F_E, s.K, s.L / units::mH,
+                        static_cast<double>(s.stop)});
+  out.write("sim.csv", [&](std::ostream& o) { write_csv(o, csv); });
+  out.write_text("sim.json", summary_json(p, tables, r));
+
+  std::vector<double> t, x, xr, V, I, T;
+  for (const auto& s : r.samples) {
+    t.push_back(s.t), x.push_back(s.x / units::mm), xr.push_back(s.x_ref / units::mm);
+    V.push_back(s.V_cmd), I.push_back(s.I), T.push_back(s.T - units::celsius_offset);
+  }
+  const std::string loop = p.ctrl.closed_loop ? "closed loop" : "open loop";
+  auto emit = [&](const std::string& name, plot::LinePlot lp) {
+    const auto bytes = plot::encode_png(plot::render(lp));
+    out.write(name, [&](std::ostream& o) {
+      o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    });
+  };
+  plot::LinePlot pos{fmt::format("Rotor position ({}, {} input)", loop, signal_name(p.input.kind)),
+                     "time [s]", "position x [mm]", {}};
+  pos.series.push_back({"x (model)", t, x, {31, 119, 180}, 2.0, false});
+  if (p.ctrl.closed_loop) pos.series.push_back({"reference", t, xr, {214, 39, 40}, 1.5, true});
+  emit("position.png", pos);
+  plot::LinePlot ce{"Control effort (command voltage to the servo amplifier)", "time [s]",
+                    "V_cmd [V]", {}};
+  ce.series.push_back({"", t, V, {44, 160, 44}, 2.0, false});
+  emit("control_effort.png", ce);
+  plot::LinePlot cu{"Coil current", "time [s]", "I [A]", {}};
+  cu.series.push_back({"", t, I, {255, 127, 14}, 2.0, false});
+  emit("current.png", cu);
+  plot::LinePlot te{"Coil temperature", "time [s]", "T_coil [C]", {}};
+  te.series.push_back({"", t, T, {148, 103, 189}, 2.0, false});
+  emit("temperature.png", te);
+}
+
+}  // namespace vca::dynamics
