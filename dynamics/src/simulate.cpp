@@ -144,12 +144,15 @@ class Integrator {
     if (model_.mode() == StopMode::Free) {
       const bool upper = y[idx::x] >= mp.x_max;
       res_.energy.W_impact += 0.5 * mp.m * y[idx::v] * y[idx::v];
+      const double v_before = y[idx::v];
       y[idx::x] = upper ? mp.x_max : mp.x_min;
       y[idx::v] = 0;
       const double F = model_.outputs(t, y).F_net;
+      res_.events.push_back({t, upper, true, v_before, F});
       const bool pushes_in = upper ? F >= 0 : F <= 0;
       model_.set_mode(pushes_in ? (upper ? StopMode::AtMax : StopMode::AtMin) : StopMode::Free);
     } else {
+      res_.events.push_back({t, model_.mode() == StopMode::AtMax, false, 0.0, model_.outputs(t, y).F_net});
       model_.set_mode(StopMode::Free);
     }
   }

@@ -1,1 +1,4 @@
-# tests for dynamics (added by the issue that builds it)
+# Tests of the time-domain model (issue 7). Everything here runs in a few seconds.
+vca_add_gtest(test_dynamics
+  SOURCES test_rodas.cpp
+  DEPS vca::dynamics)

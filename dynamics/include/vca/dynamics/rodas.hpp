@@ -142,7 +142,9 @@ class Rodas {
   // Coefficients (Hairer & Wanner, RODAS, METH = 1).
   static constexpr double gamma = 0.25;
   static constexpr double c2 = 0.386, c3 = 0.21, c4 = 0.63;
-  static constexpr double d1 = 0.25, d2 = -0.1043, d3 = 0.1035, d4 = 0.3620000000000023e-01;
+  // d4 < 0 as in Hairer's rodas.f: it is what makes the step exact for y' = t (the f_t order
+  // condition, checked by test_rodas); Boost 1.74's rosenbrock4 has +0.0362.
+  static constexpr double d1 = 0.25, d2 = -0.1043, d3 = 0.1035, d4 = -0.3620000000000023e-01;
   static constexpr double a21 = 0.1544000000000000e+01;
   static constexpr double a31 = 0.9466785280815826e+00, a32 = 0.2557011698983284e+00;
   static constexpr double a41 = 0.3314825187068521e+01, a42 = 0.2896124015972201e+01,

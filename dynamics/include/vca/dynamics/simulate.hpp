@@ -47,8 +47,18 @@ struct SimStats {
   double h_min = 0, h_max = 0;  ///< smallest/largest accepted step [s]
 };
 
+/// An end-stop event: contact (the mover reaches a stop) or release (it leaves).
+struct StopEvent {
+  double t;         ///< [s]
+  bool upper;       ///< the upper (x_max) stop
+  bool contact;     ///< true: contact, false: release
+  double v_before;  ///< velocity just before contact [m/s] (0 for a release)
+  double F_net;     ///< net force on the mover at the event [N] (without the stop reaction)
+};
+
 struct SimResult {
   std::vector<SimSample> samples;
+  std::vector<StopEvent> events;
   double peak_current = 0;           ///< max |I| over all accepted steps [A]
   double peak_amplifier_voltage = 0; ///< max |V_o| [V]
   double peak_coil_voltage = 0;      ///< max |E| [V]
