@@ -193,13 +193,14 @@ void ActuatorModel::jacobian(double t, const State& y, const State& f0,
   // Thermal: f_T = (R I^2 - q(T, x)) / C_T.
   double dq_dT = 0, dq_dx = 0;
   if (p_.thermal.enabled) {
-    // q = h(T) A(x) (T - T_inf): dq/dT = A (h + (T - T_inf) dh/dT), dh/dT by a forward difference
-    // (dT = 1e-3 K; h varies on the scale of kelvins, so the relative error is ~1e-4 of a term
-    // that is itself ~1e-4 1/s: irrelevant to the step, and the Jacobian only steers Newton-free
-    // Rosenbrock stages).
+    // q = h(T) A(x) (T - T_inf): dq/dT = A (h + (T - T_inf) dh/dT), dh/dT by a central
+    // difference (dT = 1e-3 K; h varies on the scale of kelvins: relative error ~1e-7). Written
+    // this way the derivative stays right at T = T_inf, where h ~ |T - T_inf|^(1/6) has an
+    // infinite slope but (T - T_inf) dh/dT -> 0.
     const double h = convection_coefficient(p_.thermal, T);
     const double dT = 1e-3;
-    const double dh = (convection_coefficient(p_.thermal, T + dT) - h) / dT;
+    const double dh = (convection_coefficient(p_.thermal, T + dT) -
+                       convection_coefficient(p_.thermal, T - dT)) / (2 * dT);
     const double A = constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
     const double DT = T - p_.thermal.T_inf;
     dq_dT = A * (h + DT * dh);

@@ -69,13 +69,16 @@ std::size_t Pchip::interval(double x) const {
 
 // Cubic Hermite form on [x_k, x_{k+1}], t = (x - x_k)/h:
 //   p = h00 y_k + h10 h d_k + h01 y_{k+1} + h11 h d_{k+1}.
+// At the end nodes themselves the end interval's formula is used (value and one-sided slope),
+// so a mover resting on a stop at the table's end sees the same L'(x) and force as just inside;
+// only strictly outside the table are the values held with zero slope.
 void Pchip::eval(double x, double& y, double& dydx) const {
-  if (x <= x_.front()) {
+  if (x < x_.front()) {
     y = y_.front();
     dydx = 0;
     return;
   }
-  if (x >= x_.back()) {
+  if (x > x_.back()) {
     y = y_.back();
     dydx = 0;
     return;
@@ -95,7 +98,7 @@ void Pchip::eval(double x, double& y, double& dydx) const {
 void Pchip::eval2(double x, double& y, double& dydx, double& d2ydx2) const {
   eval(x, y, dydx);
   d2ydx2 = 0;
-  if (x <= x_.front() || x >= x_.back()) return;
+  if (x < x_.front() || x > x_.back()) return;
   const std::size_t k = interval(x);
   const double h = x_[k + 1] - x_[k];
   const double t = (x - x_[k]) / h;

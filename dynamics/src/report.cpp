@@ -68,7 +68,8 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
   j["max_temperature_C"] = r.max_temperature - units::celsius_offset;
   j["final_resistance_ohm"] = coil_resistance(p.thermal, r.final_state[idx::T]);
   const EnergyAccount& e = r.energy;
-  const double elec = e.W_in - e.W_joule - e.W_act - e.dW_mag + e.W_rel;
+  // (T6.23): the paper's EMF leaves out L' v I, whose energy is W_rel; the consistent one does not.
+  const double elec = e.W_in - e.W_joule - e.W_act - e.dW_mag + (p.emf == EmfModel::Paper ? e.W_rel : 0.0);
   const double mech = e.W_act - e.dW_kin - e.dW_spring - e.W_damp - e.W_load - e.W_impact;
   j["energy_J"] = {{"electrical_input", e.W_in},       {"joule", e.W_joule},
                    {"actuator_work", e.W_act},          {"magnetic_stored_change", e.dW_mag},

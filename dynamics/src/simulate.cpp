@@ -198,6 +198,13 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
     throw InputError("", "dynamics.x0_mm", 0,
                      fmt::format("initial position {} mm is outside the stops [{}, {}] mm",
                                  p.x0 / units::mm, p.mech.x_min / units::mm, p.mech.x_max / units::mm));
+  const double tol = 1e-9;
+  if (tables.x_lo() > p.mech.x_min + tol || tables.x_hi() < p.mech.x_max - tol)
+    throw InputError(tables.source, "x_mm", 0,
+                     fmt::format("the table covers [{}, {}] mm but the stroke between the end stops "
+                                 "is [{}, {}] mm: the table must cover the whole stroke",
+                                 tables.x_lo() / units::mm, tables.x_hi() / units::mm,
+                                 p.mech.x_min / units::mm, p.mech.x_max / units::mm));
   model.set_mode(initial_mode(model, y));
   res.max_temperature = y[idx::T];
   const State y_start = y;
