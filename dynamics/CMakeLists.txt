@@ -8,6 +8,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 vca_add_module(dynamics
   SOURCES src/pchip.cpp src/tables.cpp src/thermal.cpp src/amplifier.cpp src/signal.cpp
           src/params.cpp src/model.cpp src/controller.cpp src/simulate.cpp src/metrics.cpp
-          src/plot_png.cpp src/report.cpp
+          src/plot_png.cpp src/report.cpp src/identify.cpp
   PUBLIC_DEPS vca::common vca::mesh
   PRIVATE_DEPS NLopt::nlopt PkgConfig::STB nlohmann_json::nlohmann_json)
