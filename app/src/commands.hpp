@@ -16,5 +16,7 @@ using Action = std::function<int()>;
 // pointer to the action slot that main() runs if that subcommand was chosen.
 void register_mesh(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
+void register_simulate(CLI::App& app, Action& action);  // cmd_simulate.cpp (issue 7)
+void register_identify(CLI::App& app, Action& action);  // cmd_identify.cpp (issue 7)
 
 }  // namespace vca::app

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   vca::app::Action action;
   vca::app::register_run(app, action);
   vca::app::register_mesh(app, action);
+  vca::app::register_simulate(app, action);
+  vca::app::register_identify(app, action);
 
   try {
     app.parse(argc, argv);

@@ -245,6 +245,7 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
     if (p.amp.model == AmplifierModel::Ideal) y[idx::I] = p.amp.ideal_gain * V;
     if (k % every == 0 || k == n_samples) record(t, ref, meas);
     if (k == n_samples) break;
+    if (hooks.on_sample) hooks.on_sample(k, n_samples);
     integ.advance(t, static_cast<double>(k + 1) * cp.Ts, y);
   }
 

@@ -72,6 +72,8 @@ struct SimResult {
 struct SimHooks {
   /// Called after each accepted step with (t_end, y_end).
   std::function<void(double, const State&)> on_step;
+  /// Called at each sample instant k of n (progress reporting).
+  std::function<void(long, long)> on_sample;
 };
 
 /// Run the model. Throws SolverError with diagnostics if the step size collapses.
