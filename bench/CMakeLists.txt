@@ -1,4 +1,18 @@
-# bench: timed drivers (not tests; results in docs/performance.md).
+# Benchmarks (not tests): run them by hand, record results in docs/performance.md.
+#   ./build/bench/bench_mesh
+#   ./build/bench/bench_dynamics [table.csv]   (plain timed driver)
+find_package(benchmark REQUIRED)
+
+function(vca_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${name})
+endfunction()
+
+vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
+
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE vca::dynamics)
 vca_set_warnings(bench_dynamics)

@@ -1,3 +1,8 @@
-# tests for app (the vca executable's subcommands, in-process)
+# End-to-end tests of the `vca` executable: exit codes, outputs, no half-written output on error.
+vca_add_gtest(test_app SOURCES test_cli.cpp DEPS vca::common nlohmann_json::nlohmann_json LABEL case)
+target_compile_definitions(test_app PRIVATE VCA_EXE="$<TARGET_FILE:vca>")
+add_dependencies(test_app vca)
+
+# vca simulate / vca identify driven in-process through CLI11 (issue 7).
 vca_add_gtest(test_app_dynamics SOURCES test_cmd_dynamics.cpp
               DEPS vca_cmd_dynamics vca::dynamics nlohmann_json::nlohmann_json)
