@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -53,7 +54,11 @@ TEST(CmdSimulate, WritesAllOutputsWithTheIssueKeys) {
   write_table(d / "table.csv");
   {
     std::ofstream c(d / "case.toml");
-    c << "[cvca]\nr_mm = 15\ng_mm = 5\nc_mm = 2\n\n[dynamics]\ntables_csv = \"table.csv\"\n"
+    // The paper's case (geometry through load_case) with its [dynamics] replaced by a short run.
+    std::ifstream paper(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+    std::string text((std::istreambuf_iterator<char>(paper)), std::istreambuf_iterator<char>());
+    text = text.substr(0, text.find("[dynamics]"));
+    c << text << "\n[dynamics]\ntables_csv = \"table.csv\"\n"
          "duration_s = 0.5\n[dynamics.input]\ntype = \"step\"\namplitude_mm = 50\n";
   }
   ASSERT_EQ(run_cli({"simulate", (d / "case.toml").string(), "-o", (d / "out").string()}), 0);
@@ -69,7 +74,7 @@ TEST(CmdSimulate, WritesAllOutputsWithTheIssueKeys) {
     EXPECT_GE(csv.column(c), 0) << c;
   // Same numbers as a direct library run of the same parameters.
   const toml::table root = toml::parse_file((d / "case.toml").string());
-  const auto p = vca::dynamics::parse_dynamics(root, d / "case.toml");
+  const auto p = vca::dynamics::parse_dynamics(root, d / "case.toml");  // D from the raw [cvca]
   const auto r = vca::dynamics::simulate(p, vca::dynamics::read_tables(d / "table.csv"));
   EXPECT_NEAR(j["final_position_mm"].get<double>(), r.samples.back().x * 1e3, 1e-9);
   EXPECT_NEAR(j["peak_current_A"].get<double>(), r.peak_current, 1e-12);
