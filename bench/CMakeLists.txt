@@ -1,6 +1,7 @@
 # Benchmarks (not tests): run them by hand, record results in docs/performance.md.
 #   ./build/bench/bench_mesh
 #   ./build/bench/bench_optimize [quick]
+#   ./build/bench/bench_dynamics [table.csv]   (plain timed driver)
 find_package(benchmark REQUIRED)
 
 function(vca_add_bench name)
@@ -17,3 +18,6 @@ vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
 #   ./build/bench/bench_optimize [quick]
 find_package(pagmo REQUIRED)
 vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::pagmo)
+add_executable(bench_dynamics bench_dynamics.cpp)
+target_link_libraries(bench_dynamics PRIVATE vca::dynamics)
+vca_set_warnings(bench_dynamics)

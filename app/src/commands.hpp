@@ -17,5 +17,7 @@ using Action = std::function<int()>;
 void register_mesh(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
 void register_optimize(CLI::App& app, Action& action);
+void register_simulate(CLI::App& app, Action& action);  // cmd_simulate.cpp (issue 7)
+void register_identify(CLI::App& app, Action& action);  // cmd_identify.cpp (issue 7)
 
 }  // namespace vca::app
