@@ -1,0 +1,53 @@
+// The [solver] section of a case file (docs/case-format.md): values, defaults, strictness.
+#include <gtest/gtest.h>
+
+#include <vca/common/error.hpp>
+#include <vca/solver/solver_options.hpp>
+
+using namespace vca;
+
+namespace {
+mesh::Case case_from(const std::string& text) {
+  mesh::Case c;
+  c.file = "inline.toml";
+  c.root = std::make_shared<toml::table>(toml::parse(text));
+  return c;
+}
+}  // namespace
+
+TEST(SolverOptions, DefaultsWithoutSection) {
+  const auto o = solver::parse_solver_options(case_from("name = 'x'\n"));
+  EXPECT_EQ(o.order, 2);
+  EXPECT_EQ(solver::effective_quadrature_degree(o, 2), 4);
+  EXPECT_EQ(solver::effective_quadrature_degree(o, 1), 2);
+  EXPECT_DOUBLE_EQ(o.newton.rtol_residual, 1e-8);
+}
+
+TEST(SolverOptions, ReadsEveryKey) {
+  const auto o = solver::parse_solver_options(case_from(
+      "[solver]\norder = 1\nquadrature_degree = 5\nmax_newton_iterations = 12\nresidual_tol = 1e-9\n"
+      "update_tol = 1e-7\nline_search = false\nfactorization = 'simplicial'\n"));
+  EXPECT_EQ(o.order, 1);
+  EXPECT_EQ(o.quadrature_degree, 5);
+  EXPECT_EQ(o.newton.max_iterations, 12);
+  EXPECT_DOUBLE_EQ(o.newton.rtol_residual, 1e-9);
+  EXPECT_DOUBLE_EQ(o.newton.rtol_update, 1e-7);
+  EXPECT_FALSE(o.newton.line_search);
+  EXPECT_EQ(o.factorization, solver::FactorMethod::Simplicial);
+}
+
+TEST(SolverOptions, RejectsUnknownKeysAndBadValues) {
+  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\nordr = 2\n")), InputError);
+  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\norder = 3\n")), InputError);
+  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\nresidual_tol = -1\n")), InputError);
+  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\nfactorization = 'lu'\n")), InputError);
+  EXPECT_THROW(solver::parse_solver_options(case_from("solver = 3\n")), InputError);
+  try {
+    solver::parse_solver_options(case_from("[solver]\n\nmax_newton_iterations = 0\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "solver.max_newton_iterations");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.file(), "inline.toml");
+  }
+}
