@@ -15,7 +15,7 @@ NewtonResult newton_solve(const NewtonSystem& sys, Eigen::VectorXd& x, double re
                           const NewtonOptions& opt) {
   NewtonResult res;
   const Eigen::Index n = x.size();
-  Eigen::VectorXd r(n), dx(n), xt(n), rt(n);
+  Eigen::VectorXd r(n), dx(n), xt(n), rt(n), x2(n), r2(n);
   sys.residual(x, r);
   double rnorm = r.norm() / residual_scale;
   res.final_residual = rnorm;
@@ -69,6 +69,25 @@ NewtonResult newton_solve(const NewtonSystem& sys, Eigen::VectorXd& x, double re
         rt_norm = rt.norm() / residual_scale;
       }
       // g1 <= 0: Pi still decreases at alpha = 1 although |R| grew; the full step is kept.
+    }
+    if (opt.line_search && !sys.linear && alpha == 1 && rt_norm < rnorm) {
+      // (T2.24) The full step fell short of the minimum along dx (g(1) < 0, typical while iron
+      // saturates: the tangent from below under-predicts H): try the secant root of g,
+      // alpha = g0 / (g0 - g1) (capped at 2), and keep it if it lowers |R|.
+      const double g0 = dx.dot(r), g1 = dx.dot(rt);
+      if (g1 < 0 && std::abs(g1) > 0.1 * std::abs(g0)) {
+        const double a2 = std::min(2.0, g0 / (g0 - g1));
+        x2 = x + a2 * dx;
+        sys.residual(x2, r2);
+        ++step.line_search_evals;
+        const double r2n = r2.norm() / residual_scale;
+        if (r2n < rt_norm) {
+          alpha = a2;
+          xt = x2;
+          rt = r2;
+          rt_norm = r2n;
+        }
+      }
     }
     x = xt;
     r = rt;

@@ -34,6 +34,10 @@ struct SparseCholesky::Impl {
     // Simplicial: keep LDL^T (no square roots); positive definiteness is checked on D below.
     c.final_ll = 0;
     c.quick_return_if_not_posdef = 1;
+    // Auto: CHOLMOD goes supernodal when flops / nnz(L) >= supernodal_switch (default 40). On the
+    // 2-D P2 Jacobians of this solver the simplicial LDL^T is faster up to flops/nnz(L) ~ 100
+    // (about 25k unknowns; measured with bench/solver_factor_bench, docs/performance.md).
+    c.supernodal_switch = 100;
   }
   ~Impl() {
     if (E) cholmod_free_dense(&E, &c);

@@ -171,7 +171,10 @@ void patch_test(int order, bool nonlinear, double r0) {
   }
   if (order == 2) mesh::make_order2(m);
   test::assign_regions(m, pb);
-  const Solution s = solve(pb, m);
+  SolverOptions opt;  // iterate to round-off: the test is about the discretisation, not Newton
+  opt.newton.rtol_update = 1e-14;
+  opt.newton.rtol_residual = 1e-12;
+  const Solution s = solve(pb, m, opt);
   double err_A = 0, err_B = 0;
   for (std::size_t i = 0; i < m.nodes.size(); ++i) err_A = std::max(err_A, std::abs(s.A[static_cast<Eigen::Index>(i)] - 0.5 * B0 * m.nodes[i].x()));
   for (std::size_t t = 0; t < m.num_triangles(); ++t)

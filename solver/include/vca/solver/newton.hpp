@@ -3,8 +3,11 @@
 // is the residual R(x) and whose Hessian (the Jacobian K) is SPD. docs/theory.md (T2.23)-(T2.25).
 //
 //   K(x_k) dx = -R(x_k);  x_{k+1} = x_k + alpha dx                                    (T2.23)
-//   alpha = 1 if |R(x_k + dx)| < |R(x_k)|; otherwise alpha solves g(alpha) = dx . R(x_k + alpha dx) = 0
-//   (the minimum of Pi along dx; g is increasing since Pi is convex) by Illinois regula falsi (T2.24)
+//   g(alpha) = dx . R(x_k + alpha dx) is increasing (Pi convex), g(0) < 0, its root the minimum
+//   of Pi along dx (T2.24):
+//     |R(x_k + dx)| >= |R(x_k)|: alpha = root of g in (0, 1) by Illinois regula falsi;
+//     else if g(1) < -0.1 |g(0)| (step short of the minimum): alpha = g0 / (g0 - g1) <= 2 if that
+//     lowers |R| further; else alpha = 1.
 //   converged when |R(x_{k+1})| <= rtol_R |R_ref| and |alpha dx|_inf <= rtol_dx |x_{k+1}|_inf   (T2.25)
 // A linear system (one Newton step is exact) stops after the first step if the residual is small.
 #include <functional>
@@ -16,12 +19,13 @@
 namespace vca::solver {
 
 struct NewtonOptions {
-  /// Defaults: Newton converges quadratically, so the step that meets rtol_update = 1e-8 leaves an
-  /// iteration error ~1e-16 relative; rtol_residual = 1e-8 sits above the round-off floor of the
-  /// residual on graded meshes with mu_r ~ 1e3 contrast (measured ~1e-12, docs/validation.md).
+  /// Defaults: near the solution |e_{k+1}| ~ C |e_k|^2 with |e_k| ~ |dx_k| and C ~ 20 measured on
+  /// the paper case, so stopping after a step with |dx| <= 1e-6 |x| leaves an iteration error
+  /// ~1e-11 relative, far below the discretisation error (1e-4..1e-3); rtol_residual = 1e-8 is
+  /// well above the round-off floor of |R| (~3e-14 on the paper case).
   int max_iterations = 40;
   double rtol_residual = 1e-8;  ///< |R| / |R_ref|
-  double rtol_update = 1e-8;    ///< |alpha dx|_inf / |x|_inf
+  double rtol_update = 1e-6;    ///< |alpha dx|_inf / |x|_inf
   bool line_search = true;
   int max_line_search = 12;     ///< residual evaluations per line search
 };
