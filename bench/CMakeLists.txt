@@ -11,3 +11,15 @@ function(vca_add_bench name)
 endfunction()
 
 vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
+
+
+# Solver (issue 3): the timed nonlinear solve of the paper case (plain driver: phases, DOFs,
+# Newton iterations, memory) and the mesh refinement study behind the CVCA mesh defaults.
+#   ./build/bench/bench_solve [repeats]
+#   ./build/bench/solve_study conforming|band ORDER x_mm,... scale...
+foreach(b bench_solve solve_study)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE vca::solver)
+  target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${b})
+endforeach()

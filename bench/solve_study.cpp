@@ -1,10 +1,16 @@
-// Mesh refinement study of the paper case for the solver (docs/validation.md, "Solver"):
-// solves cases/paper_cvca.toml at coil position x with every mesh size scaled by a factor and
-// prints DOFs, Newton iterations, F_z (Lorentz) and the coil flux linkage psi.
-//   ./build/bench/solve_study [x_mm] [order] [scale ...]
+// Mesh refinement study of the paper case for the solver (docs/validation.md, "Solver").
+// Solves cases/paper_cvca.toml with every mesh size of the case scaled by a factor and prints
+// DOFs, Newton iterations, the Lorentz force F_z on the coil, its flux linkage psi, W, W' and
+// B_max in the iron.
+//   conforming: the coil is a region of its own at each position x (a mesh per position);
+//   band:       the coil's travel band is meshed once (at x = 0) and the coil is a window moved
+//               to each x on that fixed mesh (what a sweep does).
+// Usage: ./build/bench/solve_study conforming|band order "x_mm,..." scale...
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <vca/common/units.hpp>
@@ -14,43 +20,59 @@
 
 using namespace vca;
 
+namespace {
+void scale_mesh(mesh::Problem& pb, double s) {
+  pb.mesh.size *= s;
+  pb.mesh.max_size *= s;
+  for (auto& [k, v] : pb.mesh.region_size) v *= s;
+  for (auto& f : pb.mesh.refine) f.size *= s;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
-  const double x = (argc > 1 ? std::atof(argv[1]) : 0.0) * units::mm;
-  const int order = argc > 2 ? std::atoi(argv[2]) : 2;
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: solve_study conforming|band order x_mm[,x_mm...] scale...\n");
+    return 2;
+  }
+  const bool band = std::string(argv[1]) == "band";
+  const int order = std::atoi(argv[2]);
+  std::vector<double> xs;
+  {
+    std::stringstream ss(argv[3]);
+    std::string item;
+    while (std::getline(ss, item, ',')) xs.push_back(std::atof(item.c_str()) * units::mm);
+  }
   std::vector<double> scales;
-  for (int i = 3; i < argc; ++i) scales.push_back(std::atof(argv[i]));
-  if (scales.empty()) scales = {2, 1.4142, 1, 0.7071, 0.5, 0.3536, 0.25};
-  const auto c = mesh::load_case(std::getenv("VCA_CASE") ? std::getenv("VCA_CASE") : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  for (int i = 4; i < argc; ++i) scales.push_back(std::atof(argv[i]));
+  const char* case_env = std::getenv("VCA_CASE");
+  const auto c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   const auto opts = solver::parse_solver_options(c);
-  std::printf("# x = %.3f mm, P%d\n# scale triangles dofs newton F_z_N psi_Wb W_J Wc_J Bmax_T t_mesh_s t_solve_s\n",
-              x / units::mm, order);
+  const auto model = band ? mesh::CoilModel::Band : mesh::CoilModel::Conforming;
+  std::printf("# %s, P%d\n# scale x_mm triangles dofs newton F_z_N psi_Wb W_J Wc_J Bmax_T t_solve_s\n",
+              band ? "band (one mesh, moving window)" : "conforming (one mesh per position)", order);
   for (double s : scales) {
-    mesh::Problem pb = c.problem_at(x);
-    pb.mesh.order = order;
-    pb.mesh.size *= s;
-    pb.mesh.max_size *= s;
-    for (auto& [k, v] : pb.mesh.region_size) v *= s;
-    for (auto& f : pb.mesh.refine) f.size *= s;
-    pb.mesh.max_segment_deg = std::min(5.0, 5.0 * s);
-    mesh::MeshStats st;
-    const mesh::TriMesh m = mesh::generate_mesh(pb, &st);
-    const auto t0 = std::chrono::steady_clock::now();
-    solver::MagnetostaticSolver sv(pb, m, opts);
-    const solver::Solution sol = sv.solve();
-    const double ts = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const auto& coil = sv.problem().coils[0];
-    const double F = solver::coil_force_z(m, sv.coil_quadrature(0), coil, sol.A);
-    const double psi = solver::coil_flux_linkage(m, sv.coil_quadrature(0), coil, sol.A);
-    std::printf("%6.4f %8zu %8zu %3d %.8e %.8e %.8e %.8e %.4f %.3f %.3f\n", s, m.num_triangles(), sol.dofs,
-                sol.newton_iterations, F, psi, sol.energy_J, sol.coenergy_J, sol.B_max_iron_T, st.seconds, ts);
-    const auto& tm = sv.timings();
-    std::printf("#   setup %.3f assembly %.3f factor %.3f (%d) solve %.3f post %.3f res_evals %d  %s\n", tm.setup,
-                tm.assembly, tm.factorization, tm.factorizations, tm.solve, tm.post, tm.residual_evaluations,
-                sv.linear_solver_description().c_str());
-    for (const auto& h : sol.history)
-      std::printf("#   it %d res %.3e -> %.3e upd %.3e alpha %.3f ls %d\n", h.iteration, h.residual, h.residual_after,
-                  h.update, h.step_length, h.line_search_evals);
-    std::fflush(stdout);
+    mesh::Problem pb0 = c.problem_at(band ? 0.0 : xs.front(), model);
+    pb0.mesh.order = order;
+    scale_mesh(pb0, s);
+    mesh::TriMesh m_band;
+    if (band) m_band = mesh::generate_mesh(pb0);
+    solver::Solution prev;
+    for (double x : xs) {
+      mesh::Problem pb = c.problem_at(x, model);
+      pb.mesh = pb0.mesh;
+      const mesh::TriMesh m_conf = band ? mesh::TriMesh{} : mesh::generate_mesh(pb);
+      const mesh::TriMesh& m = band ? m_band : m_conf;
+      const auto t0 = std::chrono::steady_clock::now();
+      solver::MagnetostaticSolver sv(pb, m, opts);
+      const solver::Solution sol = sv.solve();
+      const double ts = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto& coil = sv.problem().coils[0];
+      const double F = solver::coil_force_z(m, sv.coil_quadrature(0), coil, sol.A);
+      const double psi = solver::coil_flux_linkage(m, sv.coil_quadrature(0), coil, sol.A);
+      std::printf("%6.4f %6.2f %8zu %8zu %3d %.8e %.8e %.8e %.8e %.4f %.3f\n", s, x / units::mm, m.num_triangles(),
+                  sol.dofs, sol.newton_iterations, F, psi, sol.energy_J, sol.coenergy_J, sol.B_max_iron_T, ts);
+      std::fflush(stdout);
+    }
   }
   return 0;
 }

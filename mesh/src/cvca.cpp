@@ -80,10 +80,14 @@ Problem build_cvca(const CvcaParams& p, double x, CoilModel model) {
   pb.coils.push_back(coil);
   pb.magnets.push_back({magnet, p.direction});
 
-  // Mesh size defaults (refined by the mesh study in docs/validation.md): the gap carries the
-  // working flux and the force, so it is resolved with several elements across g.
-  pb.mesh.region_size["coil"] = p.g / 6;
-  pb.mesh.region_size["coil_band"] = p.g / 6;
+  // Mesh size defaults, from the solver's refinement study (docs/validation.md, "Solver"): with
+  // P2 elements, g/3 in the coil (or its band) and (L_A + s)/15 elsewhere in the regions keep the
+  // coil's Lorentz force and flux linkage within 0.05 % of their mesh-converged values over the
+  // whole stroke (requirement 0.5 %), for both coil models; halving every size changes them by
+  // less than 0.04 %.
+  pb.mesh.region_size["coil"] = p.g / 3;
+  pb.mesh.region_size["coil_band"] = p.g / 3;
+  pb.mesh.size = (p.L_A() + p.s) / 15;
   return pb;
 }
 

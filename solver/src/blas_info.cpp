@@ -15,7 +15,7 @@ bool blas_is_openblas() { return lookup("openblas_get_config") != nullptr; }
 
 std::string blas_description() {
   using Fn = char* (*)();
-  if (void* f = lookup("openblas_get_config")) return std::string("OpenBLAS ") + reinterpret_cast<Fn>(f)();
+  if (void* f = lookup("openblas_get_config")) return reinterpret_cast<Fn>(f)();  // "OpenBLAS 0.3.21 ..."
   return "reference or unknown BLAS";
 }
 

@@ -90,3 +90,14 @@ void check_orders(int order, const std::vector<int>& ns, int qdeg) {
 
 TEST(ManufacturedSolution, ConvergenceOrdersP1) { check_orders(1, {8, 16, 32, 64}, 0); }
 TEST(ManufacturedSolution, ConvergenceOrdersP2) { check_orders(2, {4, 8, 16, 32}, 0); }
+
+TEST(ManufacturedSolution, DefaultQuadratureIsNotTheLimitingError) {
+  // (T2.9): a higher-degree rule changes the errors by a negligible fraction.
+  for (int order : {1, 2}) {
+    const int n = order == 1 ? 32 : 16;
+    const Errors d = solve_and_measure(order, n, 0), h = solve_and_measure(order, n, 6);
+    std::printf("P%d n = %d: |A - Ah| default %.6e, degree 6 %.6e; |B - Bh| %.6e, %.6e\n", order, n, d.A, h.A, d.B, h.B);
+    EXPECT_NEAR(d.A, h.A, 1e-3 * h.A);
+    EXPECT_NEAR(d.B, h.B, 1e-3 * h.B);
+  }
+}

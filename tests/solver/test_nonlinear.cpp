@@ -55,19 +55,24 @@ TEST(Nonlinear, PaperCaseNewtonConvergesQuadratically) {
   std::printf("%s", format_history(s.history).c_str());
   ASSERT_GE(s.history.size(), 3u);
   EXPECT_GT(s.B_max_iron_T, 1.7);  // the iron is driven into saturation
-  // Residual sequence r_0 = 1, r_k = residual after step k; order estimate
-  // p_k = log(r_{k+1} / r_k) / log(r_k / r_{k-1}) over the last steps above the round-off floor.
+  // Residual sequence r_0 = 1, r_k = residual after step k. Quadratic convergence: in the
+  // asymptotic range (r_k <= 1e-3, r_{k+1} above the round-off floor 1e-12) the constant
+  // C_k = r_{k+1} / r_k^2 stays bounded (a linearly convergent iteration has C_k ~ rho / r_k,
+  // unbounded), and the order estimate p_k = log(r_{k+1}/r_k) / log(r_k/r_{k-1}) approaches 2.
   std::vector<double> r{1.0};
   for (const auto& h : s.history) r.push_back(h.residual_after);
-  // The last estimate above the floor (r_{k+1} >= 1e-12) is the asymptotic one.
+  int steps = 0;
   double last_order = 0;
   for (std::size_t k = 1; k + 1 < r.size(); ++k) {
-    if (r[k + 1] < 1e-12) break;
+    if (r[k] > 1e-3 || r[k + 1] < 1e-12) continue;
+    const double C = r[k + 1] / (r[k] * r[k]);
     last_order = std::log(r[k + 1] / r[k]) / std::log(r[k] / r[k - 1]);
-    std::printf("order estimate at step %zu: %.3f\n", k + 1, last_order);
+    std::printf("step %zu: r = %.3e -> %.3e, C = %.3g, order estimate %.3f\n", k + 1, r[k], r[k + 1], C, last_order);
+    EXPECT_LT(C, 2e3);
+    ++steps;
   }
-  EXPECT_GT(last_order, 1.8);
-  EXPECT_LT(last_order, 2.5);
+  EXPECT_GE(steps, 2);
+  EXPECT_GT(last_order, 1.5);
   // Stopping rule: the iteration error left is far below the discretisation error. One more
   // Newton step from the returned A moves it by less than 1e-9 relative.
   SolverOptions tight;

@@ -1,6 +1,6 @@
 #pragma once
 // Constitutive laws per mesh region, built from the Problem's MaterialSpec data.
-// docs/theory.md (T2.3)-(T2.7), (T2.17).
+// docs/theory.md (T2.3), (T2.5)-(T2.7), (T2.17).
 //
 //   Linear:     H = nu B,  nu = 1 / (mu0 mu_r)                   w = nu |B|^2 / 2
 //   Nonlinear:  H = nu(|B|^2) B (BHCurve)                        w = int_0^|B| H db

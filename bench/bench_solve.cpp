@@ -1,0 +1,92 @@
+// Benchmark of issue 3: one nonlinear solve of cases/paper_cvca.toml at the default mesh (P2),
+// everything from the mesh to the converged solution: setup (element geometry, material laws,
+// dof map, sparsity pattern, CHOLMOD symbolic analysis), assembly (Jacobians and residuals),
+// numeric factorisations, triangular solves, energies. Repeated; min and median wall times.
+// Memory: peak resident set of the process (VmHWM).
+//   ./build/bench/bench_solve [repeats] [x_mm]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <vca/common/units.hpp>
+#include <vca/mesh/case_file.hpp>
+#include <vca/mesh/mesher.hpp>
+#include <vca/solver/blas_info.hpp>
+#include <vca/solver/magnetostatic_solver.hpp>
+
+using namespace vca;
+
+namespace {
+double peak_rss_mb() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      in >> kb;
+      return kb / 1024;
+    }
+    std::getline(in, key);
+  }
+  return 0;
+}
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
+  const double x = (argc > 2 ? std::atof(argv[2]) : 0.0) * units::mm;
+  const auto c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  const auto opts = solver::parse_solver_options(c);
+  mesh::Problem pb = c.problem_at(x);
+  pb.mesh.order = opts.order;
+  mesh::MeshStats ms;
+  const mesh::TriMesh m = mesh::generate_mesh(pb, &ms);
+  std::vector<double> total, setup, assembly, factor, solve, post;
+  solver::Solution sol;
+  std::string linsolver;
+  int factorizations = 0, residuals = 0;
+  for (int rep = 0; rep < repeats; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    solver::MagnetostaticSolver sv(pb, m, opts);
+    sol = sv.solve();
+    total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const auto& t = sv.timings();
+    setup.push_back(t.setup);
+    assembly.push_back(t.assembly);
+    factor.push_back(t.factorization);
+    solve.push_back(t.solve);
+    post.push_back(t.post);
+    factorizations = t.factorizations;
+    residuals = t.residual_evaluations;
+    linsolver = sv.linear_solver_description();
+  }
+  const auto& coil = pb.coils[0];
+  std::printf("paper case, x = %.2f mm, P%d: %zu triangles, %zu nodes, %zu unknowns (mesh %.3f s)\n", x / units::mm,
+              m.order, m.num_triangles(), m.nodes.size(), sol.dofs, ms.seconds);
+  std::printf("linear solver: %s; BLAS: %s\n", linsolver.c_str(), solver::blas_description().c_str());
+  std::printf("Newton: %d iterations, %d factorisations, %d residual evaluations, final residual %.2e\n",
+              sol.newton_iterations, factorizations, residuals, sol.final_residual);
+  std::printf("W = %.6f J, W' = %.6f J, B_max_iron = %.4f T, coil current %.4f A\n", sol.energy_J, sol.coenergy_J,
+              sol.B_max_iron_T, coil.current);
+  std::printf("wall time over %d runs [ms]     min    median\n", repeats);
+  auto row = [](const char* name, const std::vector<double>& v) {
+    std::printf("  %-28s %7.1f %7.1f\n", name, 1e3 * minimum(v), 1e3 * median(v));
+  };
+  row("setup (geometry, pattern, AMD)", setup);
+  row("assembly", assembly);
+  row("factorisation", factor);
+  row("triangular solves", solve);
+  row("energies, mu_r", post);
+  row("total (setup + solve)", total);
+  std::printf("peak resident memory: %.1f MB\n", peak_rss_mb());
+  return 0;
+}
