@@ -3,7 +3,9 @@
 // dof map, sparsity pattern, CHOLMOD symbolic analysis), assembly (Jacobians and residuals),
 // numeric factorisations, triangular solves, energies. Repeated; min and median wall times.
 // Memory: peak resident set of the process (VmHWM).
-//   ./build/bench/bench_solve [repeats] [x_mm]
+//   ./build/bench/bench_solve [repeats] [x_mm] [auto|simplicial|supernodal] [mesh_scale]
+// (mesh_scale multiplies every mesh size of the case: 0.5 = twice finer; for the factorisation
+// comparison in docs/performance.md)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -45,9 +47,19 @@ int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
   const double x = (argc > 2 ? std::atof(argv[2]) : 0.0) * units::mm;
   const auto c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  const auto opts = solver::parse_solver_options(c);
+  auto opts = solver::parse_solver_options(c);
+  if (argc > 3) {
+    const std::string f = argv[3];
+    opts.factorization = f == "simplicial"   ? solver::FactorMethod::Simplicial
+                         : f == "supernodal" ? solver::FactorMethod::Supernodal
+                                             : solver::FactorMethod::Auto;
+  }
+  const double scale = argc > 4 ? std::atof(argv[4]) : 1.0;
   mesh::Problem pb = c.problem_at(x);
-  pb.mesh.order = opts.order;
+  pb.mesh.size *= scale;
+  pb.mesh.max_size *= scale;
+  for (auto& [k, v] : pb.mesh.region_size) v *= scale;
+  solver::apply_order(opts, pb);
   mesh::MeshStats ms;
   const mesh::TriMesh m = mesh::generate_mesh(pb, &ms);
   std::vector<double> total, setup, assembly, factor, solve, post;

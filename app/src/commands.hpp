@@ -16,5 +16,6 @@ using Action = std::function<int()>;
 // pointer to the action slot that main() runs if that subcommand was chosen.
 void register_mesh(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
+void register_solve(CLI::App& app, Action& action);
 
 }  // namespace vca::app

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   vca::app::Action action;
   vca::app::register_run(app, action);
   vca::app::register_mesh(app, action);
+  vca::app::register_solve(app, action);
 
   try {
     app.parse(argc, argv);

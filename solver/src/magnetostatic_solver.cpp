@@ -50,6 +50,10 @@ struct MagnetostaticSolver::Impl {
         geo(m, triangle_rule(effective_quadrature_degree(opt, m.order))), dofs(build_dof_map(m)),
         assembler(m, laws, geo, dofs), chol(opt.factorization) {
     if (m.order != 1 && m.order != 2) throw SolverError(fmt::format("mesh order {} is not 1 or 2", m.order));
+    if (geo.rule().degree < 2 * m.order - 1)
+      throw InputError(pb.name, "solver.quadrature_degree", 0,
+                       fmt::format("degree {} is too low for P{} elements (need >= {}; default {})", geo.rule().degree,
+                                   m.order, 2 * m.order - 1, m.order == 1 ? 2 : 4));
     if (m.tri_region.size() != m.tri.size()) throw SolverError("mesh: tri_region size differs from tri");
     if (dofs.num_free() == 0) throw SolverError("mesh has no free unknowns (every node is constrained)");
     if (pb.boundary.kind == mesh::BoundaryKind::Open && !m.shell.present)

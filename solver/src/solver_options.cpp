@@ -4,6 +4,10 @@
 
 namespace vca::solver {
 
+void apply_order(const SolverOptions& options, mesh::Problem& problem) {
+  if (options.order != 0) problem.mesh.order = options.order;
+}
+
 int effective_quadrature_degree(const SolverOptions& options, int order) {
   if (options.quadrature_degree > 0) return options.quadrature_degree;
   return order == 1 ? 2 : 4;
@@ -21,12 +25,10 @@ SolverOptions parse_solver_options(const mesh::Case& c) {
   }
   TomlReader r(c.file.string(), *table, "solver");
   o.order = static_cast<int>(r.get_int("order", o.order));
-  if (o.order != 1 && o.order != 2) r.fail("order", "must be 1 or 2");
+  if (r.has("order") && o.order != 1 && o.order != 2) r.fail("order", "must be 1 or 2");
   o.quadrature_degree = static_cast<int>(r.get_int("quadrature_degree", o.quadrature_degree));
   if (o.quadrature_degree < 0 || o.quadrature_degree > 20)
     r.fail("quadrature_degree", "must be 0 (automatic) or 1..20");
-  if (o.quadrature_degree > 0 && o.quadrature_degree < 2 * o.order - 1)
-    r.fail("quadrature_degree", "is too low for the element order (need >= 2 order - 1)");
   o.newton.max_iterations = static_cast<int>(r.get_int("max_newton_iterations", o.newton.max_iterations));
   if (o.newton.max_iterations < 1 || o.newton.max_iterations > 1000)
     r.fail("max_newton_iterations", "must be in 1..1000");

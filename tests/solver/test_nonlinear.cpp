@@ -221,3 +221,22 @@ TEST(Nonlinear, SetSourcesRejectsADifferentProblem) {
   EXPECT_THROW(sv.set_sources(q), InputError);
   EXPECT_THROW(sv.incremental_response(0), SolverError);  // no solve yet
 }
+
+TEST(Nonlinear, CoenergyDerivativeIsTheLorentzForce) {
+  // (T2.26): at constant current F_z = dW'/dx (the coil moves along +z by x). Band model: one mesh,
+  // the coil window moved by +-h on it (same discretisation for the three solves).
+  const double x = 20e-3, h = 0.25e-3;
+  mesh::Problem pb = paper_case().problem_at(x, mesh::CoilModel::Band);
+  const mesh::TriMesh m = mesh::generate_mesh(pb);
+  MagnetostaticSolver sv(pb, m);
+  const Solution s0 = sv.solve();
+  const double F = coil_force_z(m, sv.coil_quadrature(0), sv.problem().coils[0], s0.A);
+  double Wc[2];
+  for (int k = 0; k < 2; ++k) {
+    sv.set_sources(paper_case().problem_at(x + (k ? h : -h), mesh::CoilModel::Band));
+    Wc[k] = sv.solve(&s0).coenergy_J;
+  }
+  const double F_vw = (Wc[1] - Wc[0]) / (2 * h);
+  std::printf("F_z Lorentz %.6f N, dW'/dx %.6f N\n", F, F_vw);
+  EXPECT_NEAR(F_vw, F, 1e-4 * std::abs(F));
+}

@@ -17,7 +17,11 @@ mesh::Case case_from(const std::string& text) {
 
 TEST(SolverOptions, DefaultsWithoutSection) {
   const auto o = solver::parse_solver_options(case_from("name = 'x'\n"));
-  EXPECT_EQ(o.order, 2);
+  EXPECT_EQ(o.order, 0);  // the [mesh] order applies
+  mesh::Problem pb;
+  pb.mesh.order = 1;
+  solver::apply_order(o, pb);
+  EXPECT_EQ(pb.mesh.order, 1);
   EXPECT_EQ(solver::effective_quadrature_degree(o, 2), 4);
   EXPECT_EQ(solver::effective_quadrature_degree(o, 1), 2);
   EXPECT_DOUBLE_EQ(o.newton.rtol_residual, 1e-8);
@@ -28,6 +32,9 @@ TEST(SolverOptions, ReadsEveryKey) {
       "[solver]\norder = 1\nquadrature_degree = 5\nmax_newton_iterations = 12\nresidual_tol = 1e-9\n"
       "update_tol = 1e-7\nline_search = false\nfactorization = 'simplicial'\n"));
   EXPECT_EQ(o.order, 1);
+  mesh::Problem pb;
+  solver::apply_order(o, pb);
+  EXPECT_EQ(pb.mesh.order, 1);
   EXPECT_EQ(o.quadrature_degree, 5);
   EXPECT_EQ(o.newton.max_iterations, 12);
   EXPECT_DOUBLE_EQ(o.newton.rtol_residual, 1e-9);
