@@ -99,6 +99,29 @@ int main(int argc, char** argv) {
   row("triangular solves", solve);
   row("energies, mu_r", post);
   row("total (setup + solve)", total);
+  // Re-solves on a fixed band mesh (what a sweep does, issue 4): the coil window moves by 0.5 mm,
+  // set_sources() keeps geometry, pattern and symbolic analysis; warm start from the last A.
+  {
+    mesh::Problem band = c.problem_at(0.0, mesh::CoilModel::Band);
+    band.mesh = pb.mesh;
+    const mesh::TriMesh mb = mesh::generate_mesh(band);
+    solver::MagnetostaticSolver sv(band, mb, opts);
+    solver::Solution prev = sv.solve();
+    const int n = 20;
+    int iterations = 0;
+    double t_total = 0, t_factor = 0;
+    for (int k = 1; k <= n; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sv.set_sources(c.problem_at(0.5e-3 * k, mesh::CoilModel::Band));
+      prev = sv.solve(&prev);
+      t_total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      t_factor += sv.timings().factorization;
+      iterations += prev.newton_iterations;
+    }
+    std::printf("band mesh (sweep): %zu unknowns; %d warm-started re-solves at 0.5 mm steps: %.2f Newton "
+                "iterations and %.1f ms each (%.1f ms factorisation)\n",
+                prev.dofs, n, static_cast<double>(iterations) / n, 1e3 * t_total / n, 1e3 * t_factor / n);
+  }
   std::printf("peak resident memory: %.1f MB\n", peak_rss_mb());
   return 0;
 }

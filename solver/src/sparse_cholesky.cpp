@@ -35,9 +35,10 @@ struct SparseCholesky::Impl {
     c.final_ll = 0;
     c.quick_return_if_not_posdef = 1;
     // Auto: CHOLMOD goes supernodal when flops / nnz(L) >= supernodal_switch (default 40). On the
-    // 2-D P2 Jacobians of this solver the simplicial LDL^T is faster up to flops/nnz(L) ~ 100
-    // (about 25k unknowns; measured with bench/solver_factor_bench, docs/performance.md).
-    c.supernodal_switch = 100;
+    // 2-D P2 Jacobians of this solver (flops / nnz(L) = 58 at 6k unknowns, 130 at 44k) the simplicial
+    // LDL^T was as fast or faster at every size measured on the 2-core machine
+    // (docs/performance.md), so Auto stays simplicial up to flops / nnz(L) = 200 (~10^5 unknowns).
+    c.supernodal_switch = 200;
   }
   ~Impl() {
     if (E) cholmod_free_dense(&E, &c);

@@ -242,6 +242,16 @@ TEST(Analytic, UniformlyMagnetisedSphere) {
   EXPECT_LT(err_in, 1e-3);
   EXPECT_LT(err_out, 1e-3);
   EXPECT_NEAR(avg[1], 2.0 / 3 * Br, 1e-3 * Br);
+  // Energies (T2.26): W' = int nu0 |B|^2 / 2 over all space = inside (2/3 Br)^2 / (2 mu0) V plus
+  // the dipole's exterior energy mu0 m^2 / (12 pi a^3): W' = 4 pi a^3 Br^2 / (9 mu0) (the part
+  // outside the shell's inner sphere is carried by the shell elements). And W + W' =
+  // int B.H dV = 0 (B solenoidal, H curl-free, no current): discretely W + W' = a.R(a) = 0 at the
+  // solution, a check of the energy bookkeeping of magnets and shell.
+  const double Wc_ref = 4 * pi * a * a * a * Br * Br / (9 * mu0);
+  std::printf("magnetised sphere: W' = %.6f J (reference %.6f J), W + W' = %.3e J\n", s.coenergy_J, Wc_ref,
+              s.energy_J + s.coenergy_J);
+  EXPECT_NEAR(s.coenergy_J, Wc_ref, 1e-3 * Wc_ref);
+  EXPECT_NEAR(s.energy_J + s.coenergy_J, 0.0, 1e-6 * Wc_ref);
 }
 
 TEST(Analytic, IronSphereInUniformField) {
