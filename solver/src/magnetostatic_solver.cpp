@@ -236,7 +236,10 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
   }
   if (!(scale > 0)) {
     // No load at all: A = the boundary values is the solution (zero field or the imposed one).
-    m.expand(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n)), sol.A);
+    // The Jacobian there is still factorised, so that incremental_response() works (L at I = 0).
+    x.setZero();
+    sys.factorize(x, 0);
+    m.expand(x, sol.A);
     const auto t0 = Clock::now();
     evaluate_energies(sol.A, sol);
     tm.post = seconds_since(t0);

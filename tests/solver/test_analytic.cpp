@@ -188,9 +188,15 @@ TEST(Analytic, MutualInductanceOfCoaxialThickCoils) {
   const Solution s2 = s.solve();
   const double psi12 = coil_flux_linkage(m, s.coil_quadrature(0), pb.coils[0], s2.A);
   EXPECT_NEAR(psi12, psi21, 1e-9 * psi21);
-  // The incremental response of a linear problem is the solution per unit current.
+  // The incremental response of a linear problem is the solution per unit current, also at zero
+  // current (no load: the solve returns A = 0 with the Jacobian factorised).
+  auto pb0 = pb;
+  pb0.coils[0].current = 0;
+  s.set_sources(pb0);
+  const Solution s0 = s.solve();
+  EXPECT_EQ(s0.A.cwiseAbs().maxCoeff(), 0.0);
   const Eigen::VectorXd dA = s.incremental_response(0);
-  EXPECT_NEAR(coil_flux_linkage(m, s.coil_quadrature(1), pb.coils[1], dA), M_ref, 1e-3 * M_ref);
+  EXPECT_NEAR(coil_flux_linkage(m, s.coil_quadrature(1), pb.coils[1], dA), psi21, 1e-9 * psi21);
 }
 
 namespace {
