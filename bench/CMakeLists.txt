@@ -1,5 +1,6 @@
 # Benchmarks (not tests): run them by hand, record results in docs/performance.md.
 #   ./build/bench/bench_mesh
+#   ./build/bench/bench_optimize [quick]
 find_package(benchmark REQUIRED)
 
 function(vca_add_bench name)
@@ -12,7 +13,6 @@ endfunction()
 
 vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
 
-
 # Solver (issue 3): the timed nonlinear solve of the paper case (plain driver: phases, DOFs,
 # Newton iterations, memory) and the mesh refinement study behind the CVCA mesh defaults.
 #   ./build/bench/bench_solve [repeats]
@@ -23,3 +23,8 @@ foreach(b bench_solve solve_study)
   target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vca_set_warnings(${b})
 endforeach()
+
+# NSGA-II on the paper's problem; pagmo 2 only here, as an independent cross-check on ZDT.
+#   ./build/bench/bench_optimize [quick]
+find_package(pagmo REQUIRED)
+vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::pagmo)

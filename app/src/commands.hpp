@@ -17,5 +17,6 @@ using Action = std::function<int()>;
 void register_mesh(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
 void register_solve(CLI::App& app, Action& action);
+void register_optimize(CLI::App& app, Action& action);
 
 }  // namespace vca::app
