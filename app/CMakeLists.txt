@@ -4,10 +4,12 @@
 find_package(CLI11 REQUIRED)
 add_library(vca_cli STATIC
   src/cmd_run.cpp src/cmd_mesh.cpp src/mesh_report.cpp
+  src/cmd_solve.cpp src/solve_report.cpp
   src/cmd_optimize.cpp
   src/cmd_simulate.cpp src/cmd_identify.cpp)
 target_include_directories(vca_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vca_cli PUBLIC vca::mesh vca::design vca::dynamics CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vca_cli PUBLIC vca::mesh vca::solver vca::design vca::dynamics CLI11::CLI11
+                                     nlohmann_json::nlohmann_json)
 vca_set_warnings(vca_cli)
 
 add_executable(vca src/main.cpp)

@@ -14,6 +14,17 @@ endfunction()
 
 vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
 
+# Solver (issue 3): the timed nonlinear solve of the paper case (plain driver: phases, DOFs,
+# Newton iterations, memory) and the mesh refinement study behind the CVCA mesh defaults.
+#   ./build/bench/bench_solve [repeats]
+#   ./build/bench/solve_study conforming|band ORDER x_mm,... scale...
+foreach(b bench_solve solve_study)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE vca::solver)
+  target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${b})
+endforeach()
+
 # NSGA-II on the paper's problem; pagmo 2 only here, as an independent cross-check on ZDT.
 #   ./build/bench/bench_optimize [quick]
 find_package(pagmo REQUIRED)
