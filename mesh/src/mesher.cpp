@@ -1,6 +1,6 @@
 // CGAL constrained Delaunay meshing (docs/theory.md, section 1).
 //
-// 1. The region boundaries and the domain boundary (axis + semicircle or rectangle, plus the
+// 1. The region boundaries (not coil windows) and the domain boundary (axis + semicircle or rectangle, plus the
 //    inner shell arc for an open boundary) become a planar straight-line graph: every edge is
 //    split at the vertices that lie on it, so shared edges and T-junctions between regions are
 //    identical constraint segments (no intersecting constraints reach CGAL).
@@ -214,9 +214,9 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) g.edge(ids[i], ids[i + 1]);
     if (closed) g.edge(ids.back(), ids.front());
   };
+  // Coil windows are not constraints: a band region is meshed independently of where the coil
+  // sits in it, so one mesh serves every position of a sweep (the solver clips elements).
   for (const auto& r : pb.regions) add_polyline(r.boundary.vertices, true);
-  for (const auto& c : pb.coils)
-    if (c.window) add_polyline(Polygon::rectangle(*c.window).vertices, true);
   double zc = 0, R_outer = 0, R_shell_in = 0;
   std::vector<Point> axis_ends;
   if (bc.shape == DomainShape::Semicircle) {
