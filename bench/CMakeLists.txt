@@ -32,3 +32,14 @@ vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE vca::dynamics)
 vca_set_warnings(bench_dynamics)
+
+# Post-processing and the sweep (issue 4): the timed 131-position sweep of the paper case, and
+# the mesh refinement study of every post-processed quantity.
+#   ./build/bench/bench_sweep [repeats]
+#   ./build/bench/sweep_study band|conforming "x_mm,..." SCALE [stress_band_mm]
+foreach(b sweep_study)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE vca::postproc)
+  target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${b})
+endforeach()

@@ -1,1 +1,9 @@
-# postproc: see the issue that builds this module.
+# vca_postproc (issue 4): force three ways, flux linkage, inductance, saturation, the K(x)/L(x)
+# sweep. docs/theory.md section 3.
+vca_add_module(postproc
+  SOURCES src/postproc_options.cpp src/force.cpp src/field_sampler.cpp src/saturation.cpp
+          src/nodal_field.cpp src/sweep.cpp src/sweep_report.cpp
+  PUBLIC_DEPS vca::solver nlohmann_json::nlohmann_json)
+
+# The OSMesa renderer (vca_render, issue 5) lives in render/ and is added here by its branch:
+# add_subdirectory(render)

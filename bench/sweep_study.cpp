@@ -1,0 +1,88 @@
+// Mesh refinement study of the post-processed quantities (docs/validation.md, "Post-processing"):
+// the paper case (or VCA_CASE) with every mesh size scaled by SCALE, at the given positions.
+//   band:       run_sweep() on the fixed band mesh (the coil a window), positions as given
+//               (F_virtual from their co-energy differences: give a fine list for it)
+//   conforming: one mesh per position, the coil a region of its own; evaluate_row() on each
+// Prints F three ways, psi, L_inc, L_app, the saturation verdict quantities and the pointwise max.
+// Usage: ./build/bench/sweep_study band|conforming "x_mm,..." SCALE [stress_band_mm]
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <vca/common/units.hpp>
+#include <vca/mesh/case_file.hpp>
+#include <vca/mesh/mesher.hpp>
+#include <vca/postproc/evaluate.hpp>
+#include <vca/postproc/force.hpp>
+#include <vca/postproc/sweep.hpp>
+
+using namespace vca;
+
+namespace {
+void scale_mesh(mesh::MeshControls& mc, double s) {
+  mc.size *= s;
+  mc.max_size *= s;
+  for (auto& [k, v] : mc.region_size) v *= s;
+  for (auto& f : mc.refine) f.size *= s;
+}
+void print_row(double scale, std::size_t dofs, const postproc::SweepRow& r) {
+  std::printf("%6.3f %6.2f %7zu %2d %.6e %.6e %.6e %.6e %.7e %.6e %.6e %.5f %.4f %.4f %.4f\n", scale, r.x / units::mm, dofs,
+              r.newton_iterations, r.F_lorentz, r.F_stress_raw, r.F_stress, r.F_virtual, r.psi, r.L_inc / units::mH,
+              r.L_app / units::mH, r.sat.sat_fraction, r.sat.B_avg_max_iron_T, r.sat.B_max_iron_T, r.sat.Bm_min_T);
+  std::fflush(stdout);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: sweep_study band|conforming x_mm[,x_mm...] scale [stress_band_mm]\n");
+    return 2;
+  }
+  const bool band = std::string(argv[1]) == "band";
+  std::vector<double> xs;
+  {
+    std::stringstream ss(argv[2]);
+    std::string item;
+    while (std::getline(ss, item, ',')) xs.push_back(std::atof(item.c_str()) * units::mm);
+  }
+  const double scale = std::atof(argv[3]);
+  const char* case_env = std::getenv("VCA_CASE");
+  mesh::Case c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  scale_mesh(c.base.mesh, scale);
+  postproc::PostprocOptions po = postproc::parse_postproc_options(c);
+  if (argc > 4) po.stress_band = std::atof(argv[4]) * units::mm;
+  std::printf("# %s, scale %.3f, stress band %.2f mm\n# scale x_mm dofs newton F_lorentz_N F_stress_raw_N F_stress_N F_virtual_N "
+              "psi_Wb L_inc_mH L_app_mH sat_fraction B_avg_max_T B_max_T Bm_min_T\n",
+              band ? "band" : "conforming", scale, po.stress_band / units::mm);
+  if (band) {
+    postproc::SweepOptions so;
+    so.x = xs;
+    so.post = po;
+    so.progress = false;
+    const postproc::SweepResult r = postproc::run_sweep(c, so);
+    for (const auto& row : r.rows) print_row(scale, r.dofs, row);
+    std::printf("# wall %.2f s\n", r.timings.wall);
+    return 0;
+  }
+  const auto so = solver::parse_solver_options(c);
+  for (double x : xs) {
+    mesh::Problem pb = c.problem_at(x, mesh::CoilModel::Conforming);
+    solver::apply_order(so, pb);
+    const mesh::TriMesh m = mesh::generate_mesh(pb);
+    solver::MagnetostaticSolver sv(pb, m, so);
+    const solver::Solution s = sv.solve();
+    const postproc::SaturationAnalyzer sat(sv, po);
+    mesh::Problem pb0 = pb;
+    pb0.coils[0].current = 0;
+    solver::MagnetostaticSolver sv0(pb0, m, so);
+    const solver::Solution s0 = sv0.solve();
+    postproc::SweepRow row = postproc::evaluate_row(sv, s, s0.A, 0, c.cvca ? c.cvca->coil_sign : 1.0, sat,
+                                                    postproc::free_air_elements(sv, 0), po);
+    row.x = x;
+    row.F_virtual = 0;
+    print_row(scale, sv.dofs(), row);
+  }
+  return 0;
+}

@@ -1,0 +1,50 @@
+#pragma once
+// Post-processing settings and their case-file section [postproc] (docs/case-format.md,
+// "## [postproc]"). SI inside; the keys carry their unit (mm, T).
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include <vca/mesh/case_file.hpp>
+
+namespace vca::postproc {
+
+struct PostprocOptions {
+  /// Saturation knee for every iron region [T]; unset = each material's MaterialSpec::B_knee
+  /// (1.5 T for steel 1010).
+  std::optional<double> B_knee;
+  /// Diameter of the averaging discs in the r-z plane [m]. 1 mm: small against the iron
+  /// sections of an actuator (5-6 mm here) and large against the mesh near corners, so that the
+  /// averaged field is a property of the design, not of the mesh (docs/theory.md (T3.10)).
+  double disc_diameter = 1e-3;
+  /// Spacing of the fixed sampling lattice over iron and magnet regions [m]; 0 = disc / 8
+  /// (a 1 mm disc then holds ~50 samples; (T3.9)).
+  double sample_spacing = 0;
+  /// Thickness of the air band around the moving part in which the stress-tensor weight falls
+  /// from 1 to 0 [m]; 0 = all the connected air (FEMM's choice). (T3.4)
+  double stress_band = 3e-3;
+  /// Demagnetisation margin: the magnet passes if H.d >= (1 - margin) H_knee everywhere
+  /// (disc-averaged) [-]. (T3.12)
+  double demag_margin = 0.1;
+  /// Name of the driven (moving) coil; empty = the coil whose window moves, else the first coil.
+  std::string coil;
+  /// Sweep: positions per block. Blocks are the unit of parallel work and of warm-start chains,
+  /// fixed independently of the thread count so that results are bit-identical for any number
+  /// of threads (docs/theory.md (T3.14)).
+  std::size_t block_positions = 8;
+  /// Sweep: start each position from the linear extrapolation 2 A_k - A_{k-1} of the two previous
+  /// solutions in its block (else from A_k).
+  bool extrapolate = true;
+  /// Sweep: worker threads; 0 = vca::default_thread_count() (VCA_THREADS or the cores).
+  unsigned threads = 0;
+
+  /// The lattice spacing actually used [m].
+  double spacing() const { return sample_spacing > 0 ? sample_spacing : disc_diameter / 8; }
+};
+
+/// Read the optional [postproc] section of a case (strict: unknown keys are errors, exit 2).
+/// Keys: B_knee_T, disc_diameter_mm, sample_spacing_mm, stress_band_mm, demag_margin, coil,
+/// block_positions, extrapolate, threads.
+PostprocOptions parse_postproc_options(const mesh::Case& c);
+
+}  // namespace vca::postproc

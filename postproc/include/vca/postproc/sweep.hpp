@@ -1,0 +1,121 @@
+#pragma once
+// K(x)/L(x) sweep of a case over coil positions and currents (issue 4; docs/theory.md (T3.14)).
+//
+//   SweepResult r = vca::postproc::run_sweep(case);          // positions/currents of the case
+//   vca::OutputDir out(dir);
+//   vca::postproc::write_sweep_outputs(out, "", r);           // table.csv, sweep.json
+//   out.commit();
+//
+// One fixed mesh for every position: a [cvca] case is meshed once with the coil's travel band as
+// one region (CoilModel::Band) and the coil a window in it; a generic case must move its driven
+// coil as a window (`moves = true` with `window_mm`), regions may not move. The coil is
+// non-magnetic, so a position changes only the source: the solver keeps its geometry, pattern
+// and symbolic factorisation, and warm starts chain within fixed blocks of positions.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <vca/common/csv.hpp>
+#include <vca/common/output_dir.hpp>
+#include <vca/mesh/case_file.hpp>
+#include <vca/mesh/tri_mesh.hpp>
+#include <vca/postproc/postproc_options.hpp>
+#include <vca/postproc/saturation.hpp>
+#include <vca/solver/solver_options.hpp>
+
+namespace vca::postproc {
+
+struct SweepOptions {
+  std::vector<double> x;         ///< positions [m]; empty = Case::sweep.x
+  /// Currents per turn [A] in the coil's reference direction (cvca: current_direction; generic:
+  /// +phi); empty = Case::sweep.currents, else the case's own current.
+  std::vector<double> currents;
+  /// Override of [postproc] threads (0 = keep); results do not depend on it.
+  unsigned threads = 0;
+  bool progress = true;          ///< progress bar on a terminal
+  bool keep_solutions = false;   ///< keep A of every row (renderer, tests)
+  /// Override the [postproc] section (tests); unset = parse_postproc_options(case).
+  std::optional<PostprocOptions> post;
+};
+
+/// One row of table.csv: one position at one current. SI (the CSV converts).
+struct SweepRow {
+  double x = 0;                  ///< coil position [m]
+  double I = 0;                  ///< current per turn, reference direction [A]
+  double F_lorentz = 0;          ///< (T3.1) [N], along +z (the direction of increasing x)
+  double F_stress = 0;           ///< (T3.2) weighted stress tensor, zero-current field subtracted [N]
+  double F_stress_raw = 0;       ///< (T3.2) without the subtraction [N]
+  double F_virtual = 0;          ///< (T3.5) dW'/dx at constant current [N]
+  double K = 0;                  ///< F_lorentz / I [N/A]; at I = 0 its limit (T3.8a)
+  double psi = 0;                ///< flux linkage, reference direction [Wb] (T2.21)
+  double psi_magnet = 0;         ///< flux linkage with the coil's own current zero [Wb] (T3.7a)
+  double L_inc = 0;              ///< d psi / d I, Newton Jacobian (T2.27) [H]
+  double L_app = 0;              ///< frozen permeability, magnets off (T2.28) [H]
+  double kB = 0;                 ///< d psi_magnet / dx, central differences over the sweep [V s/m] (T3.8)
+  double kB_exact = 0;           ///< d psi_magnet / dx exactly (Leibniz, T3.8a) [V s/m]
+  double coenergy = 0;           ///< W' [J] (T2.26)
+  double energy = 0;             ///< W [J]
+  int newton_iterations = 0;
+  SaturationReport sat;
+};
+
+/// Wall-clock split summed over all positions and threads [s] (thread-seconds).
+struct SweepTimings {
+  double mesh = 0, setup = 0, magnet_solve = 0;  ///< once
+  double solve = 0, assembly = 0, factorization = 0, triangular = 0;
+  double stress = 0, inductance = 0, saturation = 0, other = 0;
+  double wall = 0;  ///< whole run_sweep
+};
+
+struct SweepResult {
+  std::string case_name, case_file;
+  std::string coil_name;
+  double coil_sign = 1;             ///< reference direction: +1 = +phi
+  std::string coil_model = "band";  ///< "band" (cvca) or "window" (generic)
+  std::vector<double> x, currents;  ///< [m], [A]
+  std::vector<SweepRow> rows;       ///< current-major, then x ascending
+  std::shared_ptr<const mesh::TriMesh> mesh;
+  std::size_t dofs = 0;
+  std::string linear_solver;
+  solver::SolverOptions solver_options;
+  PostprocOptions post;
+  unsigned threads = 1;
+  std::size_t blocks = 0;
+  SweepTimings timings;
+  std::vector<Eigen::VectorXd> A;  ///< per row if keep_solutions
+  Eigen::VectorXd A_magnet;        ///< the solution with the coil's current zero
+
+  const SweepRow& row(std::size_t current_index, std::size_t x_index) const {
+    return rows[current_index * x.size() + x_index];
+  }
+};
+
+/// Run the sweep. Throws InputError (case: no coil, moving regions, bad [postproc]) and
+/// SolverError/ConvergenceError (with the position and current in the message).
+SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options = {});
+
+/// table.csv of every row (columns with units: x_mm, I_A, F_lorentz_N, ...; docs/case-format.md).
+CsvTable sweep_table(const SweepResult& r);
+/// The rows of one current only (x strictly increasing, as `vca simulate --tables` reads it).
+CsvTable sweep_table(const SweepResult& r, std::size_t current_index);
+/// sweep.json: case, mesh and solver settings, wall time, per-position Newton iterations, summary.
+nlohmann::ordered_json sweep_report(const SweepResult& r);
+/// `<prefix>table.csv`, `<prefix>sweep.json`, and with several currents also
+/// `<prefix>table_I<k>.csv` (k = 1, 2, ...: one current each, for `vca simulate --tables`).
+void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r);
+
+/// Fields of one row for the renderer (needs keep_solutions): recovered nodal |B| (T3.13) and the
+/// flux function r A at every node, and the per-element iron |B|.
+struct SweepFrame {
+  double x = 0, I = 0;
+  std::vector<double> B_abs_T;     ///< per node
+  std::vector<double> rA_Wb;       ///< per node [Wb/rad]
+};
+SweepFrame sweep_frame(const SweepResult& r, std::size_t row);
+
+}  // namespace vca::postproc

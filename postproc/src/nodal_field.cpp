@@ -1,0 +1,64 @@
+#include <vca/postproc/nodal_field.hpp>
+
+#include <vca/common/constants.hpp>
+#include <vca/solver/element_geometry.hpp>
+#include <vca/solver/field.hpp>
+#include <vca/solver/shape.hpp>
+
+#include <cmath>
+
+namespace vca::postproc {
+
+namespace {
+// Reference coordinates of the local nodes v0 v1 v2 m01 m12 m20.
+constexpr double node_xi[6] = {0, 1, 0, 0.5, 0.5, 0};
+constexpr double node_eta[6] = {0, 0, 1, 0, 0.5, 0.5};
+}  // namespace
+
+std::vector<Eigen::Vector2d> element_node_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
+  const int nb = mesh.order == 2 ? 6 : 3;
+  std::vector<Eigen::Vector2d> out(mesh.num_triangles() * static_cast<std::size_t>(nb));
+  for (std::size_t t = 0; t < mesh.num_triangles(); ++t)
+    for (int k = 0; k < nb; ++k)
+      out[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)] =
+          solver::flux_density_at(mesh, A, solver::ElementPoint{t, node_xi[k], node_eta[k]});
+  return out;
+}
+
+// (T3.13) volume-weighted nodal averaging.
+NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
+  const int nb = mesh.order == 2 ? 6 : 3;
+  const std::vector<Eigen::Vector2d> eB = element_node_B(mesh, A);
+  std::vector<Eigen::Vector2d> sum(mesh.nodes.size(), Eigen::Vector2d(0, 0));
+  std::vector<double> wsum(mesh.nodes.size(), 0.0);
+  int nodes[solver::max_nodes] = {};
+  for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
+    solver::element_nodes(mesh, t, nodes);
+    // V_e = 2 pi A_e (r0 + r1 + r2) / 3 for the straight vertex triangle (T1.1).
+    const auto& tv = mesh.tri[t];
+    const double rbar = (mesh.nodes[static_cast<std::size_t>(tv[0])].x() + mesh.nodes[static_cast<std::size_t>(tv[1])].x() +
+                         mesh.nodes[static_cast<std::size_t>(tv[2])].x()) / 3;
+    const double V = 2 * constants::pi * std::abs(mesh.area(t)) * rbar;
+    for (int k = 0; k < nb; ++k) {
+      const auto n = static_cast<std::size_t>(nodes[k]);
+      sum[n] += V * eB[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)];
+      wsum[n] += V;
+    }
+  }
+  NodalB out;
+  out.B.resize(mesh.nodes.size(), Eigen::Vector2d(0, 0));
+  out.B_abs.resize(mesh.nodes.size(), 0.0);
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
+    if (wsum[n] > 0) out.B[n] = sum[n] / wsum[n];
+    out.B_abs[n] = out.B[n].norm();
+  }
+  return out;
+}
+
+std::vector<double> flux_function(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
+  std::vector<double> out(mesh.nodes.size());
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) out[n] = mesh.nodes[n].x() * A[static_cast<Eigen::Index>(n)];
+  return out;
+}
+
+}  // namespace vca::postproc

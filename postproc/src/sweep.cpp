@@ -1,0 +1,348 @@
+// run_sweep: the K(x)/L(x) sweep (docs/theory.md (T3.15)).
+#include <vca/postproc/sweep.hpp>
+
+#include <vca/common/error.hpp>
+#include <vca/common/log.hpp>
+#include <vca/common/parallel.hpp>
+#include <vca/common/progress.hpp>
+#include <vca/common/units.hpp>
+#include <vca/mesh/mesher.hpp>
+#include <vca/postproc/evaluate.hpp>
+#include <vca/postproc/force.hpp>
+#include <vca/postproc/nodal_field.hpp>
+#include <vca/solver/blas_info.hpp>
+#include <vca/solver/coil_quadrature.hpp>
+#include <vca/solver/magnetostatic_solver.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include <fmt/format.h>
+
+namespace vca::postproc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+/// The driven coil: [postproc] coil by name, else the first coil whose window moves, else coil 0.
+std::size_t driven_coil(const mesh::Case& c, const PostprocOptions& po) {
+  const auto& coils = c.base.coils;
+  if (coils.empty()) throw InputError(c.file.string(), "coil", 0, "the case has no coil: nothing to sweep");
+  if (!po.coil.empty()) {
+    for (std::size_t k = 0; k < coils.size(); ++k)
+      if (coils[k].name == po.coil) return k;
+    throw InputError(c.file.string(), "postproc.coil", 0, fmt::format("no coil named '{}'", po.coil));
+  }
+  if (c.cvca) return 0;
+  for (std::size_t k = 0; k < coils.size(); ++k)
+    if (coils[k].moves && coils[k].window) return k;
+  return 0;
+}
+
+struct Setup {
+  const mesh::Case& c;
+  std::size_t coil = 0;
+  double sign = 1;
+  /// The problem at position x with the driven coil carrying I (reference direction) [m, A].
+  mesh::Problem problem(double x, double I) const {
+    mesh::Problem p = c.problem_at(x, c.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming);
+    p.coils[coil].current = sign * I;
+    return p;
+  }
+};
+
+/// One solver per worker thread, handed out to blocks of positions.
+struct Worker {
+  std::unique_ptr<solver::MagnetostaticSolver> sv;
+  SweepTimings t;
+};
+class WorkerPool {
+ public:
+  WorkerPool(const mesh::Problem& p0, const mesh::TriMesh& m, const solver::SolverOptions& so)
+      : p0_(p0), mesh_(m), so_(so) {}
+  Worker* acquire() {
+    {
+      std::lock_guard lock(mutex_);
+      if (!free_.empty()) {
+        Worker* w = free_.back();
+        free_.pop_back();
+        return w;
+      }
+    }
+    auto w = std::make_unique<Worker>();
+    const auto t0 = Clock::now();
+    w->sv = std::make_unique<solver::MagnetostaticSolver>(p0_, mesh_, so_);
+    w->t.setup += since(t0);
+    std::lock_guard lock(mutex_);
+    all_.push_back(std::move(w));
+    return all_.back().get();
+  }
+  void release(Worker* w) {
+    std::lock_guard lock(mutex_);
+    free_.push_back(w);
+  }
+  const std::vector<std::unique_ptr<Worker>>& all() const { return all_; }
+
+ private:
+  const mesh::Problem& p0_;
+  const mesh::TriMesh& mesh_;
+  const solver::SolverOptions& so_;
+  std::mutex mutex_;
+  std::vector<Worker*> free_;
+  std::vector<std::unique_ptr<Worker>> all_;
+};
+
+std::string where(double x, double I) { return fmt::format("sweep at x = {:.6g} mm, I = {:.6g} A", x / units::mm, I); }
+
+}  // namespace
+
+SweepRow evaluate_row(solver::MagnetostaticSolver& sv, const solver::Solution& s, const Eigen::VectorXd& A_zero,
+                      std::size_t coil, double sign, const SaturationAnalyzer& sat, const std::vector<char>& free_air,
+                      const PostprocOptions& po, RowTimings* timings) {
+  const mesh::TriMesh& m = sv.mesh();
+  SweepRow row;
+  const mesh::Coil& cl = sv.problem().coils[coil];
+  row.I = sign * cl.current;
+  row.newton_iterations = s.newton_iterations;
+  row.energy = s.energy_J;
+  row.coenergy = s.coenergy_J;
+  const solver::CoilQuadrature& q = sv.coil_quadrature(coil);
+  // (T3.1), (T3.7)
+  row.F_lorentz = solver::coil_force_z(m, q, cl, s.A);
+  row.psi = sign * solver::coil_flux_linkage(m, q, cl, s.A);
+  // (T3.2)-(T3.4): the weighted stress tensor of the field minus that of the zero-current field
+  // (whose exact value, the force on a current-free air-like body, is zero).
+  auto t0 = Clock::now();
+  const StressWeight wgt = stress_weight(m, covered_elements(m, q), free_air, po.stress_band);
+  if (!wgt.valid) log::debug("stress tensor: {}", wgt.reason);
+  row.F_stress_raw = stress_tensor_force_z(m, sv.geometry(), wgt, s.A);
+  row.F_stress = row.F_stress_raw - stress_tensor_force_z(m, sv.geometry(), wgt, A_zero);
+  if (timings) timings->stress += since(t0);
+  // (T3.9): L_inc with the Newton factor in hand (T2.27), L_app frozen (T2.28).
+  t0 = Clock::now();
+  row.L_inc = solver::coil_flux_linkage(m, q, cl, sv.incremental_response(coil));
+  row.L_app = solver::coil_flux_linkage(m, q, cl, sv.frozen_response(s, coil));
+  if (timings) timings->inductance += since(t0);
+  t0 = Clock::now();
+  row.sat = sat.analyze(s.A);
+  if (timings) timings->saturation += since(t0);
+  row.K = row.I != 0 ? row.F_lorentz / row.I : std::numeric_limits<double>::quiet_NaN();
+  return row;
+}
+
+// (T3.15) Fixed mesh, fixed blocks of positions, warm starts within a block, every block started
+// from the solution with the coil's current zero, so that the result of each position depends on
+// its block only, never on the number of threads or the scheduling.
+SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options) {
+  const auto t_start = Clock::now();
+  SweepResult res;
+  res.case_name = c.name;
+  res.case_file = c.file.string();
+  res.post = options.post ? *options.post : parse_postproc_options(c);
+  res.solver_options = solver::parse_solver_options(c);
+  const PostprocOptions& po = res.post;
+  const std::string file = c.file.string();
+
+  res.x = options.x.empty() ? c.sweep.x : options.x;
+  if (res.x.empty()) throw InputError(file, "sweep", 0, "no positions to sweep");
+  for (std::size_t i = 1; i < res.x.size(); ++i)
+    if (!(res.x[i] > res.x[i - 1]))
+      throw InputError(file, "sweep.x_mm", 0,
+                       fmt::format("positions must be strictly increasing ({} mm after {} mm)", res.x[i] / units::mm,
+                                   res.x[i - 1] / units::mm));
+  if (c.cvca)
+    for (double x : res.x)
+      if (x < -1e-12 || x > c.cvca->s * (1 + 1e-12))
+        throw InputError(file, "sweep", 0,
+                         fmt::format("position {} mm lies outside the stroke [0, {}] mm", x / units::mm, c.cvca->s / units::mm));
+  for (const auto& r : c.base.regions)
+    if (r.moves)
+      throw InputError(file, fmt::format("region '{}'", r.name), 0,
+                       "vca sweep needs one fixed mesh: regions may not move (give the driven coil a window_mm "
+                       "inside a band region and set moves = true on the coil)");
+
+  Setup setup{c};
+  setup.coil = driven_coil(c, po);
+  const mesh::Coil& coil0 = c.base.coils[setup.coil];
+  setup.sign = c.cvca ? c.cvca->coil_sign : 1.0;
+  res.coil_name = coil0.name;
+  res.coil_sign = setup.sign;
+  res.coil_model = c.cvca ? "band" : (coil0.window ? "window" : "region");
+  if (!c.cvca && res.x.size() > 1 && !(coil0.moves && coil0.window))
+    throw InputError(file, fmt::format("coil '{}'", coil0.name), 0,
+                     "several sweep positions but the driven coil does not move (needs window_mm and moves = true)");
+
+  if (!options.currents.empty()) res.currents = options.currents;
+  else if (!c.sweep.currents.empty()) res.currents = c.sweep.currents;
+  else res.currents = {c.cvca ? c.cvca->current() : coil0.current};
+
+  const unsigned threads_req = options.threads ? options.threads : (po.threads ? po.threads : default_thread_count());
+  // One solve per core: OpenBLAS threads would oversubscribe the cores and make supernodal
+  // factors depend on the thread split; the default simplicial factorisation uses no BLAS.
+  solver::set_blas_threads(1);
+
+  // --- The fixed mesh and the field with the coil's own current zero (magnets, other coils on).
+  mesh::Problem p0 = setup.problem(res.x.front(), 0.0);
+  solver::apply_order(res.solver_options, p0);
+  auto t0 = Clock::now();
+  auto mesh_ptr = std::make_shared<mesh::TriMesh>(mesh::generate_mesh(p0));
+  res.timings.mesh = since(t0);
+  res.mesh = mesh_ptr;
+  const mesh::TriMesh& m = *mesh_ptr;
+  t0 = Clock::now();
+  solver::MagnetostaticSolver sv0(p0, m, res.solver_options);
+  res.timings.setup += since(t0);
+  t0 = Clock::now();
+  solver::Solution sol0;
+  try {
+    sol0 = sv0.solve();
+  } catch (const solver::ConvergenceError& e) {
+    throw solver::ConvergenceError(fmt::format("{} (coil current zero): {}", where(res.x.front(), 0.0), e.what()),
+                                   e.history());
+  }
+  res.timings.magnet_solve = since(t0);
+  res.A_magnet = sol0.A;
+  res.dofs = sv0.dofs();
+  res.linear_solver = sv0.linear_solver_description();
+  t0 = Clock::now();
+  const SaturationAnalyzer analyzer(sv0, po);  // mesh-only data; sv0 is not used by the workers
+  const std::vector<char> free_air = free_air_elements(sv0, setup.coil);
+  res.timings.saturation += since(t0);
+
+  const std::size_t nx = res.x.size(), nI = res.currents.size();
+  const int qdeg = std::max(4, m.order + 2);  // the solver's coil rule (exact for P2, T2.19)
+
+  // --- psi_magnet(x) and its exact derivative (T3.7), (T3.8) on the zero-current field.
+  std::vector<double> psi_m(nx), kB_exact(nx);
+  parallel_for(
+      nx,
+      [&](std::size_t i) {
+        mesh::Coil cl = setup.problem(res.x[i], 1.0).coils[setup.coil];
+        cl.current = 1.0;  // +phi, 1 A: coil_force_z is then dF/dI at I = 0
+        const solver::CoilQuadrature q = solver::coil_quadrature(m, cl, qdeg);
+        psi_m[i] = setup.sign * solver::coil_flux_linkage(m, q, cl, sol0.A);
+        kB_exact[i] = setup.sign * solver::coil_force_z(m, q, cl, sol0.A);
+      },
+      threads_req);
+
+  // --- The positions, in fixed blocks.
+  const std::size_t bsize = std::max<std::size_t>(1, po.block_positions);
+  const std::size_t nblocks = (nx + bsize - 1) / bsize;
+  res.blocks = nblocks;
+  res.rows.assign(nx * nI, SweepRow{});
+  if (options.keep_solutions) res.A.assign(nx * nI, Eigen::VectorXd());
+  WorkerPool pool(p0, m, res.solver_options);
+  Progress progress(fmt::format("sweep {} x {}", nx, nI), options.progress ? nx * nI : 0);
+
+  const auto run_block = [&](std::size_t job) {
+    const std::size_t k = job / nblocks, b = job % nblocks;
+    const double I = res.currents[k];
+    Worker* w = pool.acquire();
+    struct Release {
+      WorkerPool& p;
+      Worker* w;
+      ~Release() { p.release(w); }
+    } release{pool, w};
+    solver::MagnetostaticSolver& sv = *w->sv;
+    solver::Solution prev = sol0, prev2;
+    bool have_prev2 = false;
+    for (std::size_t i = b * bsize; i < std::min(nx, (b + 1) * bsize); ++i) {
+      const double x = res.x[i];
+      auto ts = Clock::now();
+      sv.set_sources(setup.problem(x, I));
+      solver::Solution guess;
+      const solver::Solution* start = &prev;
+      if (po.extrapolate && have_prev2) {
+        guess.A = 2 * prev.A - prev2.A;
+        start = &guess;
+      }
+      solver::Solution s;
+      try {
+        s = sv.solve(start);
+      } catch (const solver::ConvergenceError& e) {
+        throw solver::ConvergenceError(fmt::format("{}: {}", where(x, I), e.what()), e.history());
+      } catch (const InputError&) {
+        throw;
+      } catch (const SolverError& e) {
+        throw SolverError(fmt::format("{}: {}", where(x, I), e.what()));
+      }
+      const solver::SolveTimings& st = sv.timings();
+      w->t.solve += since(ts);
+      w->t.assembly += st.assembly;
+      w->t.factorization += st.factorization;
+      w->t.triangular += st.solve;
+      const double st_assembly = st.assembly, st_factorization = st.factorization;
+
+      RowTimings rt;
+      SweepRow& row = res.rows[k * nx + i];
+      row = evaluate_row(sv, s, sol0.A, setup.coil, setup.sign, analyzer, free_air, po, &rt);
+      row.x = x;
+      row.psi_magnet = psi_m[i];
+      row.kB_exact = kB_exact[i];
+      w->t.stress += rt.stress;
+      w->t.inductance += rt.inductance;
+      w->t.saturation += rt.saturation;
+      w->t.assembly += sv.timings().assembly - st_assembly;
+      w->t.factorization += sv.timings().factorization - st_factorization;
+      if (options.keep_solutions) res.A[k * nx + i] = s.A;
+      prev2 = std::move(prev);
+      have_prev2 = true;
+      prev = std::move(s);
+      progress.tick();
+    }
+  };
+  parallel_for(nblocks * nI, run_block, threads_req);
+  progress.done();
+  res.threads = std::min<unsigned>(threads_req, static_cast<unsigned>(nblocks * nI));
+
+  // --- Derivatives over the sweep: virtual work (T3.5), (T3.6) and k_B (T3.8); K (T3.8).
+  const std::vector<double> kB = derivative_3pt(res.x, psi_m);
+  for (std::size_t k = 0; k < nI; ++k) {
+    std::vector<double> Wc(nx);
+    for (std::size_t i = 0; i < nx; ++i) Wc[i] = res.rows[k * nx + i].coenergy;
+    const std::vector<double> Fv = derivative_3pt(res.x, Wc);
+    for (std::size_t i = 0; i < nx; ++i) {
+      SweepRow& row = res.rows[k * nx + i];
+      row.F_virtual = Fv[i];
+      row.kB = kB[i];
+      row.K = row.I != 0 ? row.F_lorentz / row.I : row.kB_exact;
+    }
+  }
+  for (const auto& row : res.rows)
+    if (std::isnan(row.F_stress)) {
+      log::warn("stress tensor not available (F_stress_N = nan): the driven coil is not surrounded by air");
+      break;
+    }
+  for (const auto& w : pool.all()) {
+    SweepTimings& T = res.timings;
+    T.setup += w->t.setup;
+    T.solve += w->t.solve;
+    T.assembly += w->t.assembly;
+    T.factorization += w->t.factorization;
+    T.triangular += w->t.triangular;
+    T.stress += w->t.stress;
+    T.inductance += w->t.inductance;
+    T.saturation += w->t.saturation;
+  }
+  res.timings.wall = since(t_start);
+  return res;
+}
+
+SweepFrame sweep_frame(const SweepResult& r, std::size_t row) {
+  if (row >= r.A.size() || r.A[row].size() == 0)
+    throw std::out_of_range("sweep_frame: the sweep kept no solution for this row (SweepOptions::keep_solutions)");
+  SweepFrame f;
+  f.x = r.rows[row].x;
+  f.I = r.rows[row].I;
+  f.B_abs_T = recover_nodal_B(*r.mesh, r.A[row]).B_abs;
+  f.rA_Wb = flux_function(*r.mesh, r.A[row]);
+  return f;
+}
+
+}  // namespace vca::postproc

@@ -1,0 +1,249 @@
+// table.csv and sweep.json of a sweep (issue 4; column and key names are a contract).
+#include <vca/postproc/sweep.hpp>
+
+#include <vca/common/units.hpp>
+#include <vca/solver/blas_info.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace vca::postproc {
+
+namespace {
+
+using units::mm;
+
+const std::vector<std::string> columns = {
+    "x_mm",           "I_A",          "F_lorentz_N",       "F_stress_N",       "F_virtual_N",
+    "K_N_per_A",      "psi_Wb",       "L_inc_mH",          "L_app_mH",         "kB_Vs_per_m",
+    "B_max_iron_T",   "B_avg_max_iron_T", "sat_fraction",  "psi_magnet_Wb",    "kB_exact_Vs_per_m",
+    "coenergy_J",     "energy_J",     "newton_iterations", "Bm_min_T",         "Hm_min_kA_per_m",
+    "demag_ok",       "F_stress_raw_N"};
+
+std::vector<double> row_values(const SweepRow& r) {
+  return {r.x / mm,
+          r.I,
+          r.F_lorentz,
+          r.F_stress,
+          r.F_virtual,
+          r.K,
+          r.psi,
+          r.L_inc / units::mH,
+          r.L_app / units::mH,
+          r.kB,
+          r.sat.B_max_iron_T,
+          r.sat.B_avg_max_iron_T,
+          r.sat.sat_fraction,
+          r.psi_magnet,
+          r.kB_exact,
+          r.coenergy,
+          r.energy,
+          static_cast<double>(r.newton_iterations),
+          r.sat.Bm_min_T,
+          r.sat.Hm_min_A_per_m / units::kA_per_m,
+          r.sat.demag_ok ? 1.0 : 0.0,
+          r.F_stress_raw};
+}
+
+// NaN is not valid JSON: null instead.
+nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json point_mm(const mesh::Point& p) { return {p.x() / mm, p.y() / mm}; }
+
+struct Range {
+  double min = std::numeric_limits<double>::infinity(), max = -std::numeric_limits<double>::infinity(), sum = 0;
+  std::size_t n = 0, i_min = 0, i_max = 0;
+  void add(double v, std::size_t i) {
+    if (!std::isfinite(v)) return;
+    if (v < min) min = v, i_min = i;
+    if (v > max) max = v, i_max = i;
+    sum += v;
+    ++n;
+  }
+  nlohmann::ordered_json json(double scale = 1) const {
+    if (n == 0) return {{"min", nullptr}, {"mean", nullptr}, {"max", nullptr}};
+    return {{"min", min / scale}, {"mean", sum / static_cast<double>(n) / scale}, {"max", max / scale}};
+  }
+};
+
+}  // namespace
+
+CsvTable sweep_table(const SweepResult& r) {
+  CsvTable t;
+  t.columns = columns;
+  for (const auto& row : r.rows) t.rows.push_back(row_values(row));
+  return t;
+}
+
+CsvTable sweep_table(const SweepResult& r, std::size_t k) {
+  CsvTable t;
+  t.columns = columns;
+  for (std::size_t i = 0; i < r.x.size(); ++i) t.rows.push_back(row_values(r.row(k, i)));
+  return t;
+}
+
+nlohmann::ordered_json sweep_report(const SweepResult& r) {
+  nlohmann::ordered_json j;
+  j["case"] = r.case_name;
+  j["case_file"] = r.case_file;
+  j["coil"] = {{"name", r.coil_name},
+               {"reference_direction", r.coil_sign > 0 ? "+phi" : "-phi"},
+               {"model", r.coil_model}};
+  j["positions"] = r.x.size();
+  nlohmann::ordered_json xs = nlohmann::ordered_json::array();
+  for (double x : r.x) xs.push_back(x / mm);
+  j["x_mm"] = xs;
+  j["currents_A"] = r.currents;
+  const mesh::TriMesh& m = *r.mesh;
+  j["mesh"] = {{"triangles", m.num_triangles()},
+               {"nodes", m.nodes.size()},
+               {"vertices", m.num_vertices},
+               {"element_order", m.order},
+               {"dofs", r.dofs},
+               {"meshed_once", true}};
+  const auto& o = r.solver_options;
+  j["solver"] = {{"residual_tol", o.newton.rtol_residual},
+                 {"update_tol", o.newton.rtol_update},
+                 {"max_newton_iterations", o.newton.max_iterations},
+                 {"line_search", o.newton.line_search},
+                 {"linear_solver", r.linear_solver},
+                 {"blas", solver::blas_description()}};
+  const auto& p = r.post;
+  j["postproc"] = {{"B_knee_T", p.B_knee ? nlohmann::ordered_json(*p.B_knee) : nlohmann::ordered_json("material")},
+                   {"disc_diameter_mm", p.disc_diameter / mm},
+                   {"sample_spacing_mm", p.spacing() / mm},
+                   {"stress_band_mm", p.stress_band / mm},
+                   {"demag_margin", p.demag_margin},
+                   {"block_positions", p.block_positions},
+                   {"extrapolate", p.extrapolate},
+                   {"virtual_work", "three-point differences of W' at constant current (second order, one-sided at the ends)"},
+                   {"kB", "three-point differences of psi_magnet (coil current zero)"}};
+  j["threads"] = r.threads;
+  j["blocks"] = r.blocks;
+  j["wall_s"] = r.timings.wall;
+  const auto& T = r.timings;
+  const double npos = static_cast<double>(r.rows.size());
+  j["timings_s"] = {{"note", "thread-seconds summed over all positions; wall_s is the elapsed time"},
+                    {"mesh", T.mesh},
+                    {"setup", T.setup},
+                    {"magnet_solve", T.magnet_solve},
+                    {"solve", T.solve},
+                    {"assembly", T.assembly},
+                    {"factorization", T.factorization},
+                    {"triangular_solves", T.triangular},
+                    {"stress_tensor", T.stress},
+                    {"inductance", T.inductance},
+                    {"saturation", T.saturation}};
+  j["per_position_ms"] = {{"solve", 1e3 * T.solve / npos},
+                          {"stress_tensor", 1e3 * T.stress / npos},
+                          {"inductance", 1e3 * T.inductance / npos},
+                          {"saturation", 1e3 * T.saturation / npos},
+                          {"total", 1e3 * (T.solve + T.stress + T.inductance + T.saturation) / npos}};
+  nlohmann::ordered_json its = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < r.currents.size(); ++k) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < r.x.size(); ++i) a.push_back(r.row(k, i).newton_iterations);
+    its.push_back(a);
+  }
+  j["newton_iterations"] = its;
+
+  // Summary per current and overall.
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
+  double worst_frac = -1, worst_avg = -1, worst_ptw = -1, worst_Bm = std::numeric_limits<double>::infinity();
+  const SweepRow *r_frac = nullptr, *r_avg = nullptr, *r_ptw = nullptr, *r_Bm = nullptr;
+  bool demag_ok = true;
+  for (std::size_t k = 0; k < r.currents.size(); ++k) {
+    Range K, Li, La, F, dS, dV, kBd;
+    double Fscale = 0;
+    for (std::size_t i = 0; i < r.x.size(); ++i) Fscale = std::max(Fscale, std::abs(r.row(k, i).F_lorentz));
+    for (std::size_t i = 0; i < r.x.size(); ++i) {
+      const SweepRow& row = r.row(k, i);
+      K.add(row.K, i);
+      Li.add(row.L_inc, i);
+      La.add(row.L_app, i);
+      F.add(row.F_lorentz, i);
+      if (Fscale > 0) {
+        dS.add(std::abs(row.F_stress - row.F_lorentz) / Fscale, i);
+        dV.add(std::abs(row.F_virtual - row.F_lorentz) / Fscale, i);
+      }
+      if (row.K != 0) kBd.add(std::abs(row.kB - row.K) / std::abs(row.K), i);
+      if (row.sat.sat_fraction > worst_frac) worst_frac = row.sat.sat_fraction, r_frac = &row;
+      if (row.sat.B_avg_max_iron_T > worst_avg) worst_avg = row.sat.B_avg_max_iron_T, r_avg = &row;
+      if (row.sat.B_max_iron_T > worst_ptw) worst_ptw = row.sat.B_max_iron_T, r_ptw = &row;
+      if (row.sat.Bm_min_T < worst_Bm) worst_Bm = row.sat.Bm_min_T, r_Bm = &row;
+      demag_ok = demag_ok && row.sat.demag_ok;
+    }
+    nlohmann::ordered_json s;
+    s["I_A"] = r.currents[k];
+    s["K_N_per_A"] = K.json();
+    s["L_inc_mH"] = Li.json(units::mH);
+    s["L_app_mH"] = La.json(units::mH);
+    s["F_lorentz_N"] = F.json();
+    s["max_abs_F_stress_minus_F_lorentz_over_max_F"] = dS.n ? num(dS.max) : nullptr;
+    s["max_abs_F_virtual_minus_F_lorentz_over_max_F"] = dV.n ? num(dV.max) : nullptr;
+    s["max_abs_kB_minus_K_over_K"] = kBd.n ? num(kBd.max) : nullptr;
+    per.push_back(s);
+  }
+  nlohmann::ordered_json summary;
+  summary["per_current"] = per;
+  if (r_frac)
+    summary["worst_saturation"] = {
+        {"sat_fraction", worst_frac},
+        {"sat_fraction_at_x_mm", r_frac->x / mm},
+        {"sat_fraction_at_I_A", r_frac->I},
+        {"B_avg_max_iron_T", worst_avg},
+        {"B_avg_max_at_x_mm", r_avg->x / mm},
+        {"B_avg_max_region", r_avg->sat.B_avg_max_region},
+        {"B_max_iron_T_pointwise", worst_ptw},
+        {"B_max_at_x_mm", r_ptw->x / mm},
+        {"note", "the pointwise maximum sits at re-entrant iron corners and grows under refinement: "
+                 "the verdict uses sat_fraction and the disc-averaged maximum"}};
+  if (r_avg) {
+    nlohmann::ordered_json regions = nlohmann::ordered_json::array();
+    for (const auto& ir : r_avg->sat.iron)
+      regions.push_back({{"region", ir.region},
+                         {"material", ir.material},
+                         {"B_knee_T", ir.B_knee_T},
+                         {"volume_mm3", ir.volume_m3 / units::mm3},
+                         {"fraction_above_knee", ir.fraction_above_knee},
+                         {"B_mean_T", ir.B_mean_T},
+                         {"B_avg_max_T", ir.B_avg_max_T},
+                         {"B_avg_max_at_mm", point_mm(ir.B_avg_max_at)},
+                         {"B_max_T_pointwise", ir.B_max_T},
+                         {"B_max_at_mm", point_mm(ir.B_max_at)}});
+    summary["iron_regions_at_worst_position"] = regions;
+  }
+  if (r_Bm && !r_Bm->sat.magnets.empty()) {
+    nlohmann::ordered_json mags = nlohmann::ordered_json::array();
+    for (const auto& mr : r_Bm->sat.magnets)
+      mags.push_back({{"region", mr.region},
+                      {"material", mr.material},
+                      {"x_mm", r_Bm->x / mm},
+                      {"I_A", r_Bm->I},
+                      {"Bd_mean_T", mr.Bd_mean_T},
+                      {"Bd_avg_min_T", mr.Bd_avg_min_T},
+                      {"Bd_avg_min_at_mm", point_mm(mr.Bd_avg_min_at)},
+                      {"Hd_at_min_kA_per_m", mr.Hd_at_min_A_per_m / units::kA_per_m},
+                      {"H_knee_kA_per_m", mr.has_knee ? num(mr.H_knee_A_per_m / units::kA_per_m) : nullptr},
+                      {"Hd_limit_kA_per_m", mr.has_knee ? num(mr.Hd_limit_A_per_m / units::kA_per_m) : nullptr},
+                      {"Bd_min_T_pointwise", mr.Bd_min_T},
+                      {"Bd_min_at_mm", point_mm(mr.Bd_min_at)},
+                      {"demag_ok", mr.demag_ok}});
+    summary["magnets_at_worst_position"] = mags;
+  }
+  summary["demag_ok"] = demag_ok;
+  j["summary"] = summary;
+  return j;
+}
+
+void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r) {
+  out.write(prefix + "table.csv", [&](std::ostream& os) { write_csv(os, sweep_table(r)); });
+  if (r.currents.size() > 1)
+    for (std::size_t k = 0; k < r.currents.size(); ++k)
+      out.write(prefix + "table_I" + std::to_string(k + 1) + ".csv",
+                [&](std::ostream& os) { write_csv(os, sweep_table(r, k)); });
+  out.write_text(prefix + "sweep.json", sweep_report(r).dump(2) + "\n");
+}
+
+}  // namespace vca::postproc
