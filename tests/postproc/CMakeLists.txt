@@ -1,1 +1,8 @@
-# tests for postproc (added by the issue that builds it)
+# Post-processing tests (issue 4): label unit (fast, also run under ASan+UBSan) unless stated.
+vca_add_gtest(test_postproc
+  SOURCES test_force.cpp test_inductance.cpp test_saturation.cpp test_nodal.cpp test_sweep.cpp
+  DEPS vca::postproc)
+vca_add_gtest(test_postproc_slow
+  SOURCES test_saturation_convergence.cpp
+  DEPS vca::postproc
+  LABEL slow)

@@ -1,0 +1,163 @@
+// The sweep (docs/theory.md (T3.15)): results independent of the thread count (bit for bit),
+// the table and JSON contract, [postproc] parsing and input errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include <vca/common/csv.hpp>
+#include <vca/common/error.hpp>
+#include <vca/common/output_dir.hpp>
+#include <vca/postproc/postproc_options.hpp>
+#include <vca/postproc/sweep.hpp>
+
+#include "fixtures.hpp"
+
+using namespace vca;
+using namespace vca::postproc;
+
+namespace {
+SweepResult reduced_sweep(unsigned threads, std::size_t block, bool keep = false) {
+  SweepOptions so;
+  so.x = {10e-3, 10.5e-3, 11e-3, 11.5e-3, 12e-3};
+  so.threads = threads;
+  so.progress = false;
+  so.keep_solutions = keep;
+  PostprocOptions po;
+  po.block_positions = block;
+  so.post = po;
+  return run_sweep(test::paper_case(), so);
+}
+
+mesh::Case case_from(const std::string& text) {
+  mesh::Case c;
+  c.file = "inline.toml";
+  c.root = std::make_shared<toml::table>(toml::parse(text));
+  return c;
+}
+}  // namespace
+
+TEST(Sweep, TableIsIdenticalForOneAndTwoThreads) {
+  // Blocks of 2 positions (3 blocks): the chunking is fixed, so each position has the same
+  // warm-start chain whichever thread runs its block.
+  const SweepResult a = reduced_sweep(1, 2), b = reduced_sweep(2, 2);
+  EXPECT_EQ(a.blocks, 3u);
+  EXPECT_EQ(b.threads, 2u);
+  const CsvTable ta = sweep_table(a), tb = sweep_table(b);
+  ASSERT_EQ(ta.rows.size(), 5u);
+  ASSERT_EQ(ta.rows.size(), tb.rows.size());
+  for (std::size_t i = 0; i < ta.rows.size(); ++i)
+    for (std::size_t j = 0; j < ta.columns.size(); ++j) {
+      const double u = ta.rows[i][j], v = tb.rows[i][j];
+      EXPECT_TRUE(u == v || (std::isnan(u) && std::isnan(v))) << ta.columns[j] << " row " << i << ": " << u << " vs " << v;
+    }
+  // Other block sizes change the warm starts, not the answers (Newton tolerance, T2.25).
+  const SweepResult c = reduced_sweep(2, 5);
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    EXPECT_NEAR(c.rows[i].F_lorentz, a.rows[i].F_lorentz, 1e-8 * std::abs(a.rows[i].F_lorentz));
+    EXPECT_NEAR(c.rows[i].psi, a.rows[i].psi, 1e-8 * std::abs(a.rows[i].psi));
+    EXPECT_NEAR(c.rows[i].L_inc, a.rows[i].L_inc, 1e-6 * a.rows[i].L_inc);
+  }
+}
+
+TEST(Sweep, OutputsCarryTheContractColumnsAndKeys) {
+  SweepOptions so;
+  so.x = {30e-3, 30.5e-3, 31e-3};
+  so.currents = {1.0, 1.8};
+  so.progress = false;
+  so.keep_solutions = true;
+  const SweepResult r = run_sweep(test::paper_case(), so);
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "postproc_sweep_out";
+  std::filesystem::remove_all(dir);
+  {
+    OutputDir out(dir);
+    write_sweep_outputs(out, "", r);
+    out.commit();
+  }
+  const CsvTable t = read_csv(dir / "table.csv");
+  for (const char* col : {"x_mm", "I_A", "F_lorentz_N", "F_stress_N", "F_virtual_N", "K_N_per_A", "psi_Wb", "L_inc_mH",
+                          "L_app_mH", "kB_Vs_per_m", "B_max_iron_T", "B_avg_max_iron_T", "sat_fraction",
+                          "psi_magnet_Wb", "newton_iterations", "Bm_min_T"})
+    EXPECT_GE(t.column(col), 0) << col;
+  ASSERT_EQ(t.rows.size(), 6u);
+  EXPECT_DOUBLE_EQ(t.values("x_mm", "t")[4], 30.5);
+  EXPECT_DOUBLE_EQ(t.values("I_A", "t")[4], 1.8);
+  // Units at the edge: mH and mm in the file, SI inside.
+  EXPECT_NEAR(t.values("L_inc_mH", "t")[0], r.rows[0].L_inc * 1e3, 1e-9 * r.rows[0].L_inc * 1e3);
+  // One table per current as well, x strictly increasing (what vca simulate --tables reads).
+  for (const char* f : {"table_I1.csv", "table_I2.csv"}) {
+    const CsvTable tk = read_csv(dir / f);
+    ASSERT_EQ(tk.rows.size(), 3u);
+    EXPECT_DOUBLE_EQ(tk.values("I_A", f)[0], std::string(f) == "table_I1.csv" ? 1.0 : 1.8);
+  }
+  std::ifstream in(dir / "sweep.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"case", "mesh", "solver", "postproc", "wall_s", "newton_iterations", "summary", "timings_s"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["newton_iterations"].size(), 2u);
+  EXPECT_EQ(j["newton_iterations"][1].size(), 3u);
+  EXPECT_TRUE(j["mesh"]["meshed_once"].get<bool>());
+  EXPECT_TRUE(j["summary"]["per_current"][0].contains("K_N_per_A"));
+  EXPECT_TRUE(j["summary"].contains("worst_saturation"));
+  EXPECT_TRUE(j["summary"]["demag_ok"].get<bool>());
+  // Renderer frame: nodal |B| and r A at every node.
+  const SweepFrame fr = sweep_frame(r, 4);
+  EXPECT_EQ(fr.B_abs_T.size(), r.mesh->nodes.size());
+  EXPECT_EQ(fr.rA_Wb.size(), r.mesh->nodes.size());
+  EXPECT_DOUBLE_EQ(fr.x, 30.5e-3);
+}
+
+TEST(Sweep, InputErrors) {
+  SweepOptions so;
+  so.progress = false;
+  so.x = {10e-3, 10e-3};
+  EXPECT_THROW(run_sweep(test::paper_case(), so), InputError);  // not strictly increasing
+  so.x = {10e-3, 70e-3};
+  EXPECT_THROW(run_sweep(test::paper_case(), so), InputError);  // outside the stroke
+  // A generic case whose regions move cannot use one fixed mesh.
+  mesh::Case c;
+  c.file = "moving.toml";
+  c.base = test::coaxial_problem(test::CoaxialCoils{}, 1.0, 1.0, 1e-3);
+  c.base.regions[0].moves = true;
+  c.sweep.x = {0.0};
+  EXPECT_THROW(run_sweep(c, so), InputError);
+}
+
+TEST(PostprocOptions, DefaultsKeysAndStrictness) {
+  const PostprocOptions d = parse_postproc_options(case_from("name = 'x'\n"));
+  EXPECT_FALSE(d.B_knee.has_value());
+  EXPECT_DOUBLE_EQ(d.disc_diameter, 1e-3);
+  EXPECT_DOUBLE_EQ(d.spacing(), 0.125e-3);
+  EXPECT_DOUBLE_EQ(d.stress_band, 3e-3);
+  EXPECT_EQ(d.block_positions, 8u);
+  const PostprocOptions o = parse_postproc_options(case_from(
+      "[postproc]\nB_knee_T = 1.6\ndisc_diameter_mm = 2\nsample_spacing_mm = 0.2\nstress_band_mm = 0\n"
+      "demag_margin = 0.2\ncoil = 'c2'\nblock_positions = 4\nextrapolate = false\nthreads = 1\n"));
+  EXPECT_DOUBLE_EQ(*o.B_knee, 1.6);
+  EXPECT_DOUBLE_EQ(o.disc_diameter, 2e-3);
+  EXPECT_DOUBLE_EQ(o.spacing(), 0.2e-3);
+  EXPECT_DOUBLE_EQ(o.stress_band, 0.0);
+  EXPECT_DOUBLE_EQ(o.demag_margin, 0.2);
+  EXPECT_EQ(o.coil, "c2");
+  EXPECT_EQ(o.block_positions, 4u);
+  EXPECT_FALSE(o.extrapolate);
+  EXPECT_EQ(o.threads, 1u);
+  auto fails = [](const std::string& text, const std::string& key) {
+    try {
+      parse_postproc_options(case_from(text));
+    } catch (const InputError& e) {
+      EXPECT_NE(e.key().find(key), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "no error for " << text;
+  };
+  fails("[postproc]\nknee_T = 1.5\n", "postproc.knee_T");
+  fails("[postproc]\nB_knee_T = -1\n", "postproc.B_knee_T");
+  fails("[postproc]\ndisc_diameter_mm = 1\nsample_spacing_mm = 0.6\n", "postproc.sample_spacing_mm");
+  fails("[postproc]\ndemag_margin = 1.5\n", "postproc.demag_margin");
+  fails("[postproc]\nblock_positions = 0\n", "postproc.block_positions");
+  fails("postproc = 3\n", "postproc");
+}
