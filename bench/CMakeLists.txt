@@ -37,7 +37,7 @@ vca_set_warnings(bench_dynamics)
 # the mesh refinement study of every post-processed quantity.
 #   ./build/bench/bench_sweep [repeats]
 #   ./build/bench/sweep_study band|conforming "x_mm,..." SCALE [stress_band_mm]
-foreach(b sweep_study)
+foreach(b bench_sweep sweep_study)
   add_executable(${b} ${b}.cpp)
   target_link_libraries(${b} PRIVATE vca::postproc)
   target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -125,15 +125,16 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       ir.region = mesh.regions[reg].name;
       ir.material = mesh.regions[reg].material;
       ir.B_knee_T = knee_[k];
-      std::vector<double> Babs(sampler_.size(), 0.0);
-      // (T3.8), (T3.9): lattice cell volume 2 pi r delta^2.
+      std::vector<double> Babs(L.samples.size());
+      // (T3.10): lattice cell volume 2 pi r delta^2.
       double vol = 0, above = 0, mean = 0;
-      for (const std::size_t s : L.samples) {
-        Babs[s] = B[s].norm();
+      for (std::size_t i = 0; i < L.samples.size(); ++i) {
+        const std::size_t s = L.samples[i];
+        Babs[i] = B[s].norm();
         const double dV = 2 * constants::pi * sampler_.point(s).x() * L.delta * L.delta;
         vol += dV;
-        mean += dV * Babs[s];
-        if (Babs[s] > ir.B_knee_T) above += dV;
+        mean += dV * Babs[i];
+        if (Babs[i] > ir.B_knee_T) above += dV;
       }
       ir.volume_m3 = vol;
       ir.fraction_above_knee = above / vol;
@@ -154,11 +155,12 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       mr.material = mesh.regions[reg].material;
       mr.direction = dir_of[reg];
       const auto& law = sv_.laws()[reg];
-      std::vector<double> Br(sampler_.size(), 0.0), Bz(sampler_.size(), 0.0);
+      std::vector<double> Br(L.samples.size()), Bz(L.samples.size());
       double vol = 0, mean = 0;
-      for (const std::size_t s : L.samples) {
-        Br[s] = B[s][0];
-        Bz[s] = B[s][1];
+      for (std::size_t i = 0; i < L.samples.size(); ++i) {
+        const std::size_t s = L.samples[i];
+        Br[i] = B[s][0];
+        Bz[i] = B[s][1];
         const double dV = 2 * constants::pi * sampler_.point(s).x() * L.delta * L.delta;
         vol += dV;
         mean += dV * B[s].dot(mr.direction);

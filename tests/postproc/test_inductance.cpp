@@ -126,7 +126,9 @@ TEST(BackEmf, ZeroCurrentRowTakesTheLimit) {
   for (const SweepRow& row : r.rows) {
     EXPECT_EQ(row.F_lorentz, 0.0);
     EXPECT_DOUBLE_EQ(row.K, row.kB_exact);
-    EXPECT_NEAR(row.psi, row.psi_magnet, 1e-12);
-    EXPECT_NEAR(row.F_stress, 0.0, 1e-12);
+    EXPECT_NEAR(row.psi, row.psi_magnet, 1e-10 * std::abs(row.psi_magnet));
+    // The field is the zero-current one up to the Newton tolerance (~1e-11 relative) against
+    // stress-tensor terms of ~100 N.
+    EXPECT_NEAR(row.F_stress, 0.0, 1e-9);
   }
 }

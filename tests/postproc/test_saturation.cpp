@@ -81,8 +81,8 @@ TEST(FieldSampler, LinearFieldAndDiscAverages) {
   EXPECT_LT(err, 1e-12);
   // Disc average of a linear field over a symmetric (unclipped) lattice disc = the centre value.
   const RegionLattice& L = fs.lattices()[0];
-  std::vector<double> v(fs.size(), 0.0);
-  for (std::size_t s : L.samples) v[s] = B[s][1];
+  std::vector<double> v;
+  for (std::size_t s : L.samples) v.push_back(B[s][1]);
   const double R = 0.5e-3;
   const auto avg = fs.disc_average(L, v, R);
   double err_in = 0;

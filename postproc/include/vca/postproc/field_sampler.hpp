@@ -39,9 +39,9 @@ class FieldSampler {
   /// B_h (T2.2) at every sample [T].
   void evaluate_B(const Eigen::VectorXd& A, std::vector<Eigen::Vector2d>& B) const;
 
-  /// Disc averages (T3.10) of per-sample values @p v over the samples of lattice @p L within
-  /// distance radius of each centre (same region), area-weighted (unweighted lattice mean).
-  /// Returns one value per sample of L (in L.samples order).
+  /// Disc averages (T3.11) of values @p v given per sample of lattice @p L (in L.samples order)
+  /// over the samples of L within distance @p radius of each centre (same region, area-weighted:
+  /// the plain lattice mean). Returns one value per sample of L (in L.samples order).
   std::vector<double> disc_average(const RegionLattice& L, const std::vector<double>& v, double radius) const;
 
  private:
