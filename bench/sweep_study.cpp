@@ -50,6 +50,15 @@ int main(int argc, char** argv) {
   const double scale = std::atof(argv[3]);
   const char* case_env = std::getenv("VCA_CASE");
   mesh::Case c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  if (const char* cr = std::getenv("VCA_CORNER_REFINE"); cr && c.cvca) {
+    // Experiment: refinement boxes (half-width 4 x size) at the CVCA's iron and magnet corners.
+    const auto& p = *c.cvca;
+    const double h = std::atof(cr) * units::mm, w = 4 * h;
+    const double zm0 = p.x1 + p.x3, zm1 = zm0 + p.l_m;
+    for (const auto& [r, z] : std::vector<std::pair<double, double>>{
+             {p.r, p.x1}, {p.r + p.g, p.x1}, {p.r_m, zm0}, {p.r_m, zm1}, {p.r, p.L_A()}})
+      c.base.mesh.refine.push_back({{std::max(0.0, r - w), r + w, z - w, z + w}, h});
+  }
   scale_mesh(c.base.mesh, scale);
   postproc::PostprocOptions po = postproc::parse_postproc_options(c);
   if (argc > 4) po.stress_band = std::atof(argv[4]) * units::mm;

@@ -155,7 +155,7 @@ void FieldSampler::evaluate_B(const Eigen::VectorXd& A, std::vector<Eigen::Vecto
   }
 }
 
-// (T3.10) mean of v over the region's samples with |p - c| <= radius: the disc is the union of
+// (T3.11) mean of v over the region's samples with |p - c| <= radius: the disc is the union of
 // lattice rows j + dj, |dj| <= radius/delta, each a span |di| <= w(dj); row prefix sums of the
 // value and of the region indicator give every span in O(1).
 std::vector<double> FieldSampler::disc_average(const RegionLattice& L, const std::vector<double>& v,

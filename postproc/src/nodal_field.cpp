@@ -25,7 +25,7 @@ std::vector<Eigen::Vector2d> element_node_B(const mesh::TriMesh& mesh, const Eig
   return out;
 }
 
-// (T3.13) volume-weighted nodal averaging.
+// (T3.14) volume-weighted nodal averaging.
 NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   const int nb = mesh.order == 2 ? 6 : 3;
   const std::vector<Eigen::Vector2d> eB = element_node_B(mesh, A);

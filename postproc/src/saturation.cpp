@@ -83,7 +83,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
   sampler_.evaluate_B(A, B);
   const double radius = 0.5 * disc_;
 
-  // Pointwise extrema at the quadrature points (T3.7), per region.
+  // Pointwise extrema at the quadrature points (T3.12), per region.
   const std::size_t nreg = mesh.regions.size();
   std::vector<double> qmax(nreg, 0.0), qmin(nreg, std::numeric_limits<double>::infinity());
   std::vector<mesh::Point> qmax_at(nreg, mesh::Point(0, 0)), qmin_at(nreg, mesh::Point(0, 0));
@@ -168,7 +168,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       mr.Bd_mean_T = mean / vol;
       mr.Bd_min_T = qmin[reg];
       mr.Bd_min_at = qmin_at[reg];
-      // (T3.11): disc averages of the vector B, then B.d; its minimum and H.d there.
+      // (T3.13), (T3.11): disc averages of the vector B, then B.d; its minimum and H.d there.
       const std::vector<double> ar = sampler_.disc_average(L, Br, radius), az = sampler_.disc_average(L, Bz, radius);
       double best = std::numeric_limits<double>::infinity();
       Eigen::Vector2d B_best(0, 0);
@@ -184,7 +184,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       mr.H_knee_A_per_m = it != sv_.problem().materials.end() ? it->second.H_knee : 0.0;
       mr.has_knee = mr.H_knee_A_per_m < 0;
       mr.Hd_limit_A_per_m = (1 - margin_) * mr.H_knee_A_per_m;
-      // (T3.12)
+      // (T3.13)
       mr.demag_ok = !mr.has_knee || mr.Hd_at_min_A_per_m >= mr.Hd_limit_A_per_m;
       rep.magnets.push_back(std::move(mr));
     }

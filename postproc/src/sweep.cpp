@@ -236,7 +236,10 @@ SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options) {
   const std::size_t nblocks = (nx + bsize - 1) / bsize;
   res.blocks = nblocks;
   res.rows.assign(nx * nI, SweepRow{});
-  if (options.keep_solutions) res.A.assign(nx * nI, Eigen::VectorXd());
+  if (options.keep_solutions) {
+    res.A.assign(nx * nI, Eigen::VectorXd());
+    res.iron_element_B.assign(nx * nI, {});
+  }
   WorkerPool pool(p0, m, res.solver_options);
   Progress progress(fmt::format("sweep {} x {}", nx, nI), options.progress ? nx * nI : 0);
 
@@ -290,7 +293,10 @@ SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options) {
       w->t.saturation += rt.saturation;
       w->t.assembly += sv.timings().assembly - st_assembly;
       w->t.factorization += sv.timings().factorization - st_factorization;
-      if (options.keep_solutions) res.A[k * nx + i] = s.A;
+      if (options.keep_solutions) {
+        res.A[k * nx + i] = s.A;
+        res.iron_element_B[k * nx + i] = analyzer.iron_element_B(s.A);
+      }
       prev2 = std::move(prev);
       have_prev2 = true;
       prev = std::move(s);
@@ -342,6 +348,7 @@ SweepFrame sweep_frame(const SweepResult& r, std::size_t row) {
   f.I = r.rows[row].I;
   f.B_abs_T = recover_nodal_B(*r.mesh, r.A[row]).B_abs;
   f.rA_Wb = flux_function(*r.mesh, r.A[row]);
+  f.iron_element_B_T = r.iron_element_B[row];
   return f;
 }
 

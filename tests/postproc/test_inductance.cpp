@@ -98,7 +98,7 @@ TEST(BackEmf, KEqualsKBAtSmallCurrent) {
     const SweepResult r = run_sweep(test::paper_case(), so);
     const std::size_t n = xs.size();
     const double h = xs[1] - xs[0];
-    // Second derivative of k_B from the exact derivative kB_exact (T3.8a).
+    // Second derivative of k_B from the exact derivative kB_exact (T3.8).
     const double kBpp = std::abs(r.rows[0].kB_exact - 2 * r.rows[1].kB_exact + r.rows[2].kB_exact) / (h * h);
     for (std::size_t i = 0; i < n; ++i) {
       const SweepRow& row = r.rows[i];
@@ -117,7 +117,7 @@ TEST(BackEmf, KEqualsKBAtSmallCurrent) {
 
 TEST(BackEmf, ZeroCurrentRowTakesTheLimit) {
   // At I = 0 the table's K is lim F/I = the unit-current Lorentz force in the zero-current field,
-  // which is exactly d psi_magnet/dx (T3.8a); psi = psi_magnet.
+  // which is exactly d psi_magnet/dx (T3.8); psi = psi_magnet.
   SweepOptions so;
   so.x = {10e-3, 10.5e-3};
   so.currents = {0.0};

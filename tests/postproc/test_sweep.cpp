@@ -108,6 +108,12 @@ TEST(Sweep, OutputsCarryTheContractColumnsAndKeys) {
   EXPECT_EQ(fr.B_abs_T.size(), r.mesh->nodes.size());
   EXPECT_EQ(fr.rA_Wb.size(), r.mesh->nodes.size());
   EXPECT_DOUBLE_EQ(fr.x, 30.5e-3);
+  ASSERT_EQ(fr.iron_element_B_T.size(), r.mesh->num_triangles());
+  double bmax = 0;
+  for (double b : fr.iron_element_B_T)
+    if (!std::isnan(b)) bmax = std::max(bmax, b);
+  EXPECT_GT(bmax, 1.0);
+  EXPECT_LE(bmax, r.rows[4].sat.B_max_iron_T);  // an element mean is below the pointwise maximum
 }
 
 TEST(Sweep, InputErrors) {

@@ -1,9 +1,9 @@
 #pragma once
 // A fixed lattice of sample points over chosen mesh regions, located once per mesh, evaluated
-// for every solution (docs/theory.md (T3.9)). The lattice does not depend on the mesh: spacing
+// for every solution (docs/theory.md (T3.10)). The lattice does not depend on the mesh: spacing
 // delta, cell centres (r0 + (i + 1/2) delta, z0 + (j + 1/2) delta) over each region's bounding
 // box; a centre belongs to the region of the element that contains it. Region-restricted
-// averages over discs (T3.10) use prefix sums along lattice rows: O(disc rows) per centre.
+// averages over discs (T3.11) use prefix sums along lattice rows: O(disc rows) per centre.
 #include <cstddef>
 #include <string>
 #include <vector>

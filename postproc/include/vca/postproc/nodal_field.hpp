@@ -1,5 +1,5 @@
 #pragma once
-// Nodal fields for plots and the renderer (docs/theory.md (T3.13)).
+// Nodal fields for plots and the renderer (docs/theory.md (T3.14)).
 //   recovered B at every node (vertices and P2 mid-nodes): the volume-weighted mean, over the
 //     elements sharing the node, of each element's own value of B_h at that node,
 //       B_n = sum_e V_e B_h|e(x_n) / sum_e V_e,   V_e = 2 pi int_e r dA,
@@ -20,14 +20,14 @@ struct NodalB {
   std::vector<double> B_abs;       ///< |B| per node (norm of the recovered vector) [T]
 };
 
-/// Recovered nodal B (T3.13) for every node of @p mesh (P1 or P2).
+/// Recovered nodal B (T3.14) for every node of @p mesh (P1 or P2).
 NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 
 /// B_h of element t evaluated at its own local nodes: out[t * nb + k], nb = 3 (P1) or 6 (P2),
 /// local order v0 v1 v2 m01 m12 m20 [T]. Discontinuous across elements.
 std::vector<Eigen::Vector2d> element_node_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 
-/// psi = r A_phi at every node [Wb/rad] (T3.13).
+/// psi = r A_phi at every node [Wb/rad] (T3.14).
 std::vector<double> flux_function(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 
 }  // namespace vca::postproc

@@ -14,23 +14,24 @@ struct PostprocOptions {
   /// (1.5 T for steel 1010).
   std::optional<double> B_knee;
   /// Diameter of the averaging discs in the r-z plane [m]. 1 mm: small against the iron
-  /// sections of an actuator (5-6 mm here) and large against the mesh near corners, so that the
-  /// averaged field is a property of the design, not of the mesh (docs/theory.md (T3.10)).
+  /// sections of an actuator (5-6 mm here), so it still sees where the flux crowds, and finite,
+  /// so that the average has a limit under refinement where the pointwise field at a corner has
+  /// none (docs/theory.md (T3.11); the mesh must be ~D/4 near the corner to resolve it).
   double disc_diameter = 1e-3;
   /// Spacing of the fixed sampling lattice over iron and magnet regions [m]; 0 = disc / 8
-  /// (a 1 mm disc then holds ~50 samples; (T3.9)).
+  /// (a 1 mm disc then holds ~50 samples; (T3.10)).
   double sample_spacing = 0;
   /// Thickness of the air band around the moving part in which the stress-tensor weight falls
   /// from 1 to 0 [m]; 0 = all the connected air (FEMM's choice). (T3.4)
   double stress_band = 3e-3;
   /// Demagnetisation margin: the magnet passes if H.d >= (1 - margin) H_knee everywhere
-  /// (disc-averaged) [-]. (T3.12)
+  /// (disc-averaged) [-]. (T3.13)
   double demag_margin = 0.1;
   /// Name of the driven (moving) coil; empty = the coil whose window moves, else the first coil.
   std::string coil;
   /// Sweep: positions per block. Blocks are the unit of parallel work and of warm-start chains,
   /// fixed independently of the thread count so that results are bit-identical for any number
-  /// of threads (docs/theory.md (T3.14)).
+  /// of threads (docs/theory.md (T3.15)).
   std::size_t block_positions = 8;
   /// Sweep: start each position from the linear extrapolation 2 A_k - A_{k-1} of the two previous
   /// solutions in its block (else from A_k).

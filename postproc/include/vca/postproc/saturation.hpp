@@ -1,15 +1,15 @@
 #pragma once
-// Saturation of the iron and the operating point of the magnets (docs/theory.md (T3.7)-(T3.12)).
-//   pointwise maximum  max |B_h| over the element quadrature points of a region (T3.7): at
+// Saturation of the iron and the operating point of the magnets (docs/theory.md (T3.10)-(T3.13)).
+//   pointwise maximum  max |B_h| over the element quadrature points of a region (T3.12): at
 //                      re-entrant iron corners the field is singular and this grows without bound
 //                      under refinement; reported, never used for the verdict
 //   knee fraction      volume fraction (2 pi r weighted) of the region with |B| > B_knee on a
-//                      fixed sampling lattice (T3.8), (T3.9)
+//                      fixed sampling lattice (T3.10)
 //   disc average       |B| averaged over discs of diameter D in the r-z plane (region-restricted,
-//                      area-weighted) centred on every lattice point, and its maximum (T3.10)
+//                      area-weighted) centred on every lattice point, and its maximum (T3.11)
 //   magnet             minimum of B.d (d the magnetisation direction), disc-averaged the same way,
 //                      with its location; H.d there against the material's knee H_knee with a
-//                      margin (T3.11), (T3.12)
+//                      margin (T3.13)
 #include <string>
 #include <vector>
 
@@ -25,10 +25,10 @@ struct IronRegionReport {
   std::string region, material;
   double B_knee_T = 0;              ///< knee used [T]
   double volume_m3 = 0;             ///< lattice estimate of the region's volume [m^3]
-  double fraction_above_knee = 0;   ///< (T3.8) [-]
-  double B_max_T = 0;               ///< pointwise maximum (quadrature points) (T3.7)
+  double fraction_above_knee = 0;   ///< (T3.10) [-]
+  double B_max_T = 0;               ///< pointwise maximum (quadrature points) (T3.12)
   mesh::Point B_max_at{0, 0};       ///< [m]
-  double B_avg_max_T = 0;           ///< maximum of the disc-averaged |B| (T3.10)
+  double B_avg_max_T = 0;           ///< maximum of the disc-averaged |B| (T3.11)
   mesh::Point B_avg_max_at{0, 0};   ///< disc centre [m]
   double B_mean_T = 0;              ///< volume mean of |B| over the region [T]
 };
@@ -38,14 +38,14 @@ struct MagnetReport {
   Eigen::Vector2d direction{0, 1};  ///< d, unit (r, z)
   double Bd_min_T = 0;              ///< pointwise minimum of B.d (quadrature points) [T]
   mesh::Point Bd_min_at{0, 0};
-  double Bd_avg_min_T = 0;          ///< minimum of the disc-averaged B.d (T3.11) [T]
+  double Bd_avg_min_T = 0;          ///< minimum of the disc-averaged B.d (T3.13) [T]
   mesh::Point Bd_avg_min_at{0, 0};  ///< disc centre [m]
   double Bd_mean_T = 0;             ///< volume mean of B.d over the magnet [T]
   double Hd_at_min_A_per_m = 0;     ///< H.d at the disc-averaged B of that disc [A/m]
   double H_knee_A_per_m = 0;        ///< material knee (negative; 0 = none given)
   double Hd_limit_A_per_m = 0;      ///< (1 - margin) H_knee [A/m]
   bool has_knee = false;
-  bool demag_ok = true;             ///< (T3.12): Hd_at_min >= Hd_limit (always true without a knee)
+  bool demag_ok = true;             ///< (T3.13): Hd_at_min >= Hd_limit (always true without a knee)
 };
 
 struct SaturationReport {
@@ -54,7 +54,7 @@ struct SaturationReport {
   double B_max_iron_T = 0;          ///< max over iron regions of the pointwise maximum
   double B_avg_max_iron_T = 0;      ///< max over iron regions of the disc-averaged maximum
   std::string B_avg_max_region;     ///< where
-  double sat_fraction = 0;          ///< iron volume above its knee / all iron volume (T3.8)
+  double sat_fraction = 0;          ///< iron volume above its knee / all iron volume (T3.10)
   double Bm_min_T = 0;              ///< min over magnets of Bd_avg_min_T (NaN without magnets)
   double Hm_min_A_per_m = 0;        ///< H.d at that point (NaN without magnets)
   bool demag_ok = true;

@@ -1,5 +1,5 @@
 #pragma once
-// K(x)/L(x) sweep of a case over coil positions and currents (issue 4; docs/theory.md (T3.14)).
+// K(x)/L(x) sweep of a case over coil positions and currents (issue 4; docs/theory.md (T3.15)).
 //
 //   SweepResult r = vca::postproc::run_sweep(case);          // positions/currents of the case
 //   vca::OutputDir out(dir);
@@ -51,13 +51,13 @@ struct SweepRow {
   double F_stress = 0;           ///< (T3.2) weighted stress tensor, zero-current field subtracted [N]
   double F_stress_raw = 0;       ///< (T3.2) without the subtraction [N]
   double F_virtual = 0;          ///< (T3.5) dW'/dx at constant current [N]
-  double K = 0;                  ///< F_lorentz / I [N/A]; at I = 0 its limit (T3.8a)
+  double K = 0;                  ///< F_lorentz / I [N/A]; at I = 0 its limit (T3.8)
   double psi = 0;                ///< flux linkage, reference direction [Wb] (T2.21)
-  double psi_magnet = 0;         ///< flux linkage with the coil's own current zero [Wb] (T3.7a)
+  double psi_magnet = 0;         ///< flux linkage with the coil's own current zero [Wb] (T3.7)
   double L_inc = 0;              ///< d psi / d I, Newton Jacobian (T2.27) [H]
   double L_app = 0;              ///< frozen permeability, magnets off (T2.28) [H]
   double kB = 0;                 ///< d psi_magnet / dx, central differences over the sweep [V s/m] (T3.8)
-  double kB_exact = 0;           ///< d psi_magnet / dx exactly (Leibniz, T3.8a) [V s/m]
+  double kB_exact = 0;           ///< d psi_magnet / dx exactly (Leibniz, T3.8) [V s/m]
   double coenergy = 0;           ///< W' [J] (T2.26)
   double energy = 0;             ///< W [J]
   int newton_iterations = 0;
@@ -88,6 +88,7 @@ struct SweepResult {
   std::size_t blocks = 0;
   SweepTimings timings;
   std::vector<Eigen::VectorXd> A;  ///< per row if keep_solutions
+  std::vector<std::vector<double>> iron_element_B;  ///< per row if keep_solutions (saturation map)
   Eigen::VectorXd A_magnet;        ///< the solution with the coil's current zero
 
   const SweepRow& row(std::size_t current_index, std::size_t x_index) const {
@@ -109,12 +110,13 @@ nlohmann::ordered_json sweep_report(const SweepResult& r);
 /// `<prefix>table_I<k>.csv` (k = 1, 2, ...: one current each, for `vca simulate --tables`).
 void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r);
 
-/// Fields of one row for the renderer (needs keep_solutions): recovered nodal |B| (T3.13) and the
-/// flux function r A at every node, and the per-element iron |B|.
+/// Fields of one row for the renderer (needs keep_solutions): recovered nodal |B| (T3.14) and the
+/// flux function r A at every node, and the saturation map (per-element mean |B| in iron).
 struct SweepFrame {
   double x = 0, I = 0;
-  std::vector<double> B_abs_T;     ///< per node
-  std::vector<double> rA_Wb;       ///< per node [Wb/rad]
+  std::vector<double> B_abs_T;         ///< per node [T]
+  std::vector<double> rA_Wb;           ///< per node [Wb/rad]
+  std::vector<double> iron_element_B_T;  ///< per element, NaN outside iron [T]
 };
 SweepFrame sweep_frame(const SweepResult& r, std::size_t row);
 
