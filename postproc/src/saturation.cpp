@@ -53,6 +53,8 @@ SaturationAnalyzer::SaturationAnalyzer(const solver::MagnetostaticSolver& sv, co
       for (const auto& mg : sv.problem().magnets)
         if (mg.region == reg) d = {std::cos(mg.direction), std::sin(mg.direction)};
     direction_.push_back(d);
+    const auto it = mats.find(law.material);
+    H_knee_.push_back(it != mats.end() ? it->second.H_knee : 0.0);
   }
 }
 
@@ -180,8 +182,8 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       // H is linear in B for the magnet law, so the disc average of H is H(disc average of B).
       mr.Hd_at_min_A_per_m =
           solver::evaluate(law, B_best, mr.Bd_avg_min_at.x(), mr.Bd_avg_min_at.y()).H.dot(mr.direction);
-      const auto it = sv_.problem().materials.find(law.material);
-      mr.H_knee_A_per_m = it != sv_.problem().materials.end() ? it->second.H_knee : 0.0;
+      mr.H_knee_A_per_m = H_knee_[static_cast<std::size_t>(
+          std::find(magnet_regions_.begin(), magnet_regions_.end(), L.region) - magnet_regions_.begin())];
       mr.has_knee = mr.H_knee_A_per_m < 0;
       mr.Hd_limit_A_per_m = (1 - margin_) * mr.H_knee_A_per_m;
       // (T3.13)

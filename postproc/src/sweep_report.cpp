@@ -187,7 +187,7 @@ nlohmann::ordered_json sweep_report(const SweepResult& r) {
   }
   nlohmann::ordered_json summary;
   summary["per_current"] = per;
-  if (r_frac)
+  if (r_frac && r_avg && r_ptw)
     summary["worst_saturation"] = {
         {"sat_fraction", worst_frac},
         {"sat_fraction_at_x_mm", r_frac->x / mm},
@@ -199,6 +199,8 @@ nlohmann::ordered_json sweep_report(const SweepResult& r) {
         {"B_max_at_x_mm", r_ptw->x / mm},
         {"note", "the pointwise maximum sits at re-entrant iron corners and grows under refinement: "
                  "the verdict uses sat_fraction and the disc-averaged maximum"}};
+  else
+    summary["worst_saturation"] = nullptr;  // no iron
   if (r_avg) {
     nlohmann::ordered_json regions = nlohmann::ordered_json::array();
     for (const auto& ir : r_avg->sat.iron)

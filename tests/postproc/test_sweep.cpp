@@ -167,3 +167,22 @@ TEST(PostprocOptions, DefaultsKeysAndStrictness) {
   fails("[postproc]\nblock_positions = 0\n", "postproc.block_positions");
   fails("postproc = 3\n", "postproc");
 }
+
+TEST(Sweep, GenericCaseWithoutIronOrMagnet) {
+  // cases/examples/coaxial_coils.toml: coil 1 driven (1 A), coil 2 open; nothing moves, one
+  // position. No iron: no saturation summary; the self-force of a lone coil is zero.
+  const mesh::Case c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/examples/coaxial_coils.toml");
+  SweepOptions so;
+  so.progress = false;
+  const SweepResult r = run_sweep(c, so);
+  ASSERT_EQ(r.rows.size(), 1u);
+  const SweepRow& row = r.rows[0];
+  EXPECT_EQ(r.coil_name, "coil1");
+  EXPECT_NEAR(row.F_lorentz, 0.0, 1e-6);  // against ~2e-2 N between the coils at 1 A x 2 A
+  EXPECT_NEAR(row.F_stress, 0.0, 1e-6);
+  EXPECT_TRUE(std::isnan(row.F_virtual));  // one position
+  EXPECT_TRUE(std::isnan(row.sat.B_max_iron_T));
+  EXPECT_NEAR(row.L_inc, 2 * row.energy, 1e-9 * row.L_inc);  // I = 1 A
+  const nlohmann::ordered_json j = sweep_report(r);
+  EXPECT_TRUE(j["summary"]["worst_saturation"].is_null());
+}

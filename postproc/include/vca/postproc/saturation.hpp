@@ -60,8 +60,10 @@ struct SaturationReport {
   bool demag_ok = true;
 };
 
-/// Everything that depends on the mesh only (lattices, laws, knees) is set up once; analyse()
-/// then costs one evaluation of B on the lattice and a few prefix-sum passes per solution.
+/// Everything that depends on the mesh only (lattices, laws, knees) is set up once; analyze()
+/// then costs one evaluation of B on the lattice and a few prefix-sum passes per solution. It is
+/// const and reads only the solver's mesh, laws and geometry, so several threads may call it at
+/// once while other solver objects work (the sweep does).
 class SaturationAnalyzer {
  public:
   /// Iron regions: MaterialSpec::is_iron() of the region's material; magnets: the problem's
@@ -83,6 +85,7 @@ class SaturationAnalyzer {
   std::vector<int> iron_regions_, magnet_regions_;
   std::vector<double> knee_;  ///< per iron region (aligned with iron_regions_)
   std::vector<Eigen::Vector2d> direction_;  ///< per magnet region
+  std::vector<double> H_knee_;              ///< per magnet region [A/m] (0 = none)
   FieldSampler sampler_;
 };
 
