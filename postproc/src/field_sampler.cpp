@@ -197,4 +197,28 @@ std::vector<double> FieldSampler::disc_average(const RegionLattice& L, const std
   return out;
 }
 
+double FieldSampler::disc_average_at(const RegionLattice& L, const std::vector<double>& v, double radius,
+                                     std::size_t i) const {
+  // Local sample numbers of the cells (the order of L.samples).
+  const auto ni = static_cast<std::size_t>(L.ni);
+  const std::size_t s0 = L.samples.front();
+  const mesh::Point& c = point_[L.samples[i]];
+  const int ic = static_cast<int>(std::floor((c.x() - L.r0) / L.delta)), jc = static_cast<int>(std::floor((c.y() - L.z0) / L.delta));
+  const int m = static_cast<int>(std::floor(radius / L.delta));
+  double s = 0, n = 0;
+  for (int dj = -m; dj <= m; ++dj) {
+    const int j = jc + dj;
+    if (j < 0 || j >= L.nj) continue;
+    const double w = std::sqrt(std::max(0.0, radius * radius - dj * L.delta * dj * L.delta));
+    const int h = static_cast<int>(std::floor(w / L.delta + 1e-12));
+    for (int ii = std::max(0, ic - h); ii <= std::min(L.ni - 1, ic + h); ++ii) {
+      const int smp = L.sample_of_cell[static_cast<std::size_t>(j) * ni + static_cast<std::size_t>(ii)];
+      if (smp < 0) continue;
+      s += v[static_cast<std::size_t>(smp) - s0];
+      n += 1;
+    }
+  }
+  return s / n;
+}
+
 }  // namespace vca::postproc

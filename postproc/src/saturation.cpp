@@ -157,28 +157,30 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       mr.material = mesh.regions[reg].material;
       mr.direction = dir_of[reg];
       const auto& law = sv_.laws()[reg];
-      std::vector<double> Br(L.samples.size()), Bz(L.samples.size());
+      std::vector<double> Br(L.samples.size()), Bz(L.samples.size()), Bd(L.samples.size());
       double vol = 0, mean = 0;
       for (std::size_t i = 0; i < L.samples.size(); ++i) {
         const std::size_t s = L.samples[i];
         Br[i] = B[s][0];
         Bz[i] = B[s][1];
+        Bd[i] = B[s].dot(mr.direction);
         const double dV = 2 * constants::pi * sampler_.point(s).x() * L.delta * L.delta;
         vol += dV;
-        mean += dV * B[s].dot(mr.direction);
+        mean += dV * Bd[i];
       }
       mr.Bd_mean_T = mean / vol;
       mr.Bd_min_T = qmin[reg];
       mr.Bd_min_at = qmin_at[reg];
-      // (T3.13), (T3.11): disc averages of the vector B, then B.d; its minimum and H.d there.
-      const std::vector<double> ar = sampler_.disc_average(L, Br, radius), az = sampler_.disc_average(L, Bz, radius);
-      double best = std::numeric_limits<double>::infinity();
-      Eigen::Vector2d B_best(0, 0);
-      for (std::size_t i = 0; i < ar.size(); ++i) {
-        const Eigen::Vector2d b(ar[i], az[i]);
-        if (b.dot(mr.direction) < best) best = b.dot(mr.direction), B_best = b, mr.Bd_avg_min_at = sampler_.point(L.samples[i]);
-      }
-      mr.Bd_avg_min_T = best;
+      // (T3.13), (T3.11): the disc average of B.d is (disc average of B).d; its minimum, then the
+      // vector average of B on that disc alone for H.d.
+      const std::vector<double> ad = sampler_.disc_average(L, Bd, radius);
+      std::size_t i_min = 0;
+      for (std::size_t i = 1; i < ad.size(); ++i)
+        if (ad[i] < ad[i_min]) i_min = i;
+      mr.Bd_avg_min_T = ad[i_min];
+      mr.Bd_avg_min_at = sampler_.point(L.samples[i_min]);
+      const Eigen::Vector2d B_best(sampler_.disc_average_at(L, Br, radius, i_min),
+                                   sampler_.disc_average_at(L, Bz, radius, i_min));
       // H is linear in B for the magnet law, so the disc average of H is H(disc average of B).
       mr.Hd_at_min_A_per_m =
           solver::evaluate(law, B_best, mr.Bd_avg_min_at.x(), mr.Bd_avg_min_at.y()).H.dot(mr.direction);

@@ -100,6 +100,9 @@ TEST(FieldSampler, LinearFieldAndDiscAverages) {
   }
   EXPECT_GT(interior, 2000u);
   EXPECT_LT(err_in, 1e-12);
+  // The single-centre version agrees with the prefix-sum one (clipped discs included).
+  for (std::size_t i : {std::size_t{0}, std::size_t{37}, std::size_t{1500}, avg.size() - 1})
+    EXPECT_NEAR(fs.disc_average_at(L, v, R, i), avg[i], 1e-12) << i;
 }
 
 TEST(Saturation, KneeFractionMaximaAndElementMap) {

@@ -43,6 +43,8 @@ class FieldSampler {
   /// over the samples of L within distance @p radius of each centre (same region, area-weighted:
   /// the plain lattice mean). Returns one value per sample of L (in L.samples order).
   std::vector<double> disc_average(const RegionLattice& L, const std::vector<double>& v, double radius) const;
+  /// The same disc average for one centre only: sample number @p i of L (0-based in L.samples).
+  double disc_average_at(const RegionLattice& L, const std::vector<double>& v, double radius, std::size_t i) const;
 
  private:
   const mesh::TriMesh& mesh_;
