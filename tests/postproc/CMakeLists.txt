@@ -3,6 +3,6 @@ vca_add_gtest(test_postproc
   SOURCES test_force.cpp test_inductance.cpp test_saturation.cpp test_nodal.cpp test_sweep.cpp
   DEPS vca::postproc)
 vca_add_gtest(test_postproc_slow
-  SOURCES test_saturation_convergence.cpp
+  SOURCES test_convergence.cpp
   DEPS vca::postproc
   LABEL slow)

@@ -8,6 +8,12 @@
 #include <vca/mesh/case_file.hpp>
 #include <vca/mesh/problem.hpp>
 #include <vca/solver/quadrature.hpp>
+#include <vca/mesh/mesher.hpp>
+#include <vca/postproc/evaluate.hpp>
+#include <vca/postproc/force.hpp>
+
+#include <cstdio>
+#include <vector>
 
 namespace vca::test {
 
@@ -98,6 +104,42 @@ double thick_integral(const mesh::Box& c1, double N1, const mesh::Box& c2, doubl
           s += g.w[i] * g.w[j] * g.w[k] * g.w[l] * f(r1, r2, z2 - z1);
         }
   return N1 * N2 * s / 16;  // the half-width Jacobians cancel against 1 / (A1 A2)
+}
+
+/// F_z on coil 2 with I1 = 1 A, I2 = 2 A: the exact I1 I2 dM/dz2 and the FE value three ways
+/// (Lorentz, stress tensor, virtual work over +-0.25 mm) on one band mesh of size @p h_mesh.
+struct CoaxialForces {
+  double exact = 0, lorentz = 0, stress = 0, virtual_work = 0;
+};
+
+inline CoaxialForces coaxial_forces(double h_mesh) {
+  const CoaxialCoils cc;
+  const double I1 = 1.0, I2 = 2.0;
+  CoaxialForces f;
+  f.exact = I1 * I2 * thick_integral(cc.c1, cc.N1, cc.c2, cc.N2, 12, filament_dM_dd);
+  const mesh::Problem pb = coaxial_problem(cc, I1, I2, h_mesh);
+  const mesh::TriMesh m = mesh::generate_mesh(pb);
+  solver::MagnetostaticSolver sv(pb, m);
+  const solver::Solution s = sv.solve();
+  solver::MagnetostaticSolver sv0(coaxial_problem(cc, I1, 0.0, h_mesh), m);
+  const solver::Solution s0 = sv0.solve();
+  const postproc::PostprocOptions po;
+  const postproc::SaturationAnalyzer sat(sv, po);
+  const postproc::SweepRow row = postproc::evaluate_row(sv, s, s0.A, 1, 1.0, sat, postproc::free_air_elements(sv, 1), po);
+  f.lorentz = row.F_lorentz;
+  f.stress = row.F_stress;
+  // Virtual work: W' at the window moved by -dz, 0, +dz on the same mesh (T3.5), (T3.6).
+  const double dz = 0.25e-3;
+  std::vector<double> x = {-dz, 0.0, dz}, W;
+  for (double d : x) {
+    sv.set_sources(coaxial_problem(cc, I1, I2, h_mesh, d));
+    W.push_back(sv.solve(&s).coenergy_J);
+  }
+  f.virtual_work = postproc::derivative_3pt(x, W)[1];
+  std::printf("coaxial coils, h = %.2f mm: exact %.8e N, Lorentz %.8e (%.2e), stress %.8e (%.2e), virtual %.8e (%.2e)\n",
+              h_mesh * 1e3, f.exact, f.lorentz, f.lorentz / f.exact - 1, f.stress, f.stress / f.exact - 1,
+              f.virtual_work, f.virtual_work / f.exact - 1);
+  return f;
 }
 
 }  // namespace vca::test

@@ -56,42 +56,6 @@ TEST(CoaxialReference, FilamentDerivativeMatchesDifferences) {
   }
 }
 
-namespace {
-struct CoaxialForces {
-  double exact = 0, lorentz = 0, stress = 0, virtual_work = 0;
-};
-
-// F_z on coil 2 with I1 = 1 A, I2 = 2 A: exact I1 I2 dM/dz2; FE three ways on one band mesh.
-CoaxialForces coaxial_forces(double h_mesh) {
-  const test::CoaxialCoils cc;
-  const double I1 = 1.0, I2 = 2.0;
-  CoaxialForces f;
-  f.exact = I1 * I2 * test::thick_integral(cc.c1, cc.N1, cc.c2, cc.N2, 12, test::filament_dM_dd);
-  const mesh::Problem pb = test::coaxial_problem(cc, I1, I2, h_mesh);
-  const mesh::TriMesh m = mesh::generate_mesh(pb);
-  solver::MagnetostaticSolver sv(pb, m);
-  const solver::Solution s = sv.solve();
-  solver::MagnetostaticSolver sv0(test::coaxial_problem(cc, I1, 0.0, h_mesh), m);
-  const solver::Solution s0 = sv0.solve();
-  const PostprocOptions po;
-  const SaturationAnalyzer sat(sv, po);
-  const SweepRow row = evaluate_row(sv, s, s0.A, 1, 1.0, sat, free_air_elements(sv, 1), po);
-  f.lorentz = row.F_lorentz;
-  f.stress = row.F_stress;
-  // Virtual work: W' at the window moved by -dz, 0, +dz on the same mesh (T3.5), (T3.6).
-  const double dz = 0.25e-3;
-  std::vector<double> x = {-dz, 0.0, dz}, W;
-  for (double d : x) {
-    sv.set_sources(test::coaxial_problem(cc, I1, I2, h_mesh, d));
-    W.push_back(sv.solve(&s).coenergy_J);
-  }
-  f.virtual_work = derivative_3pt(x, W)[1];
-  std::printf("coaxial coils, h = %.2f mm: exact %.8e N, Lorentz %.8e (%.2e), stress %.8e (%.2e), virtual %.8e (%.2e)\n",
-              h_mesh * 1e3, f.exact, f.lorentz, f.lorentz / f.exact - 1, f.stress, f.stress / f.exact - 1,
-              f.virtual_work, f.virtual_work / f.exact - 1);
-  return f;
-}
-}  // namespace
 
 TEST(CoaxialCoils, ForceThreeWaysAgreeWithTheExactForce) {
   const test::CoaxialCoils cc;
@@ -108,13 +72,10 @@ TEST(CoaxialCoils, ForceThreeWaysAgreeWithTheExactForce) {
   //   virtual work 1e-3: central difference over +-0.25 mm, O(h^2) ~ 1e-4, plus the position
   //     noise of the coil's self-energy L22 I2^2 / 2 (2e-4 J against F dz = 5e-6 J): 3.9e-4 /
   //     2.9e-4 / 3.6e-4, not falling with the mesh.
-  const CoaxialForces f = coaxial_forces(0.4e-3);
+  const test::CoaxialForces f = test::coaxial_forces(0.4e-3);
   EXPECT_NEAR(f.lorentz, f.exact, 1e-3 * std::abs(f.exact));
   EXPECT_NEAR(f.stress, f.exact, 1e-4 * std::abs(f.exact));
   EXPECT_NEAR(f.virtual_work, f.exact, 1e-3 * std::abs(f.exact));
-}
-TEST(CoaxialCoils, DISABLED_Convergence) {
-  for (double h : {0.8e-3, 0.4e-3, 0.2e-3}) coaxial_forces(h);
 }
 
 TEST(CoaxialCoils, ConformingCoilLorentzAndStressTensor) {

@@ -1,5 +1,6 @@
-// Convergence of the saturation verdict under refinement (label slow; docs/validation.md
-// "Post-processing"). An iron body with a re-entrant 270-degree corner in a uniform axial field:
+// Convergence studies (label slow; docs/validation.md "Post-processing"):
+// 1. the force between two coaxial coils three ways at h = 0.8, 0.4, 0.2 mm against the exact one;
+// 2. the saturation verdict under refinement. An iron body with a re-entrant 270-degree corner in a uniform axial field:
 // a cylinder r < 10 mm, -10 < z < 0 mm with a neck r < 5 mm, 0 < z < 10 mm (linear iron,
 // mu_r = 1000, so that the corner singularity is not softened by saturation), B0 = 0.25 T at the
 // far boundary (A = B0 r / 2 on a semicircle of 60 mm). The neck collects the flux: |B| passes the
@@ -85,4 +86,19 @@ TEST(SaturationConvergence, VerdictConvergesWhilePointwiseMaximumGrows) {
   EXPECT_NEAR(v[2].B_avg_max, f.B_avg_max, 0.005 * f.B_avg_max);
   EXPECT_NEAR(v[2].fraction, f.fraction, 0.002 * f.fraction);
   EXPECT_LT(std::abs(v[2].B_avg_max - f.B_avg_max), std::abs(v[0].B_avg_max - f.B_avg_max));
+}
+
+TEST(CoaxialConvergence, ForceThreeWaysConvergeToTheExactForce) {
+  // The coaxial pair of test_force.cpp at h = 0.8, 0.4, 0.2 mm (measured errors: Lorentz
+  // -1.9e-3, 5.0e-4, 4.5e-5; stress 2.6e-5, 6e-7, -5e-7; virtual 3.9e-4, 2.9e-4, 3.6e-4).
+  std::vector<test::CoaxialForces> f;
+  for (double h : {0.8e-3, 0.4e-3, 0.2e-3}) f.push_back(test::coaxial_forces(h));
+  auto err = [](double v, double ref) { return std::abs(v / ref - 1); };
+  // Lorentz converges at order >= 1.3 per halving (a factor 2.5).
+  EXPECT_LT(err(f[1].lorentz, f[1].exact), err(f[0].lorentz, f[0].exact) / 2.5);
+  EXPECT_LT(err(f[2].lorentz, f[2].exact), err(f[1].lorentz, f[1].exact) / 2.5);
+  for (const auto& g : f) {
+    EXPECT_LT(err(g.stress, g.exact), 1e-4);
+    EXPECT_LT(err(g.virtual_work, g.exact), 1e-3);  // difference truncation + self-energy noise
+  }
 }
