@@ -1,0 +1,129 @@
+// Timed driver for the renderer (issue 5): a 1920x1080 flux-density map of a paper-sized P2
+// mesh (the demo field of demo_field.hpp until the solver lands), cold (new OSMesa context,
+// shaders compiled on first use) and warm (context reused), plus the saturation map, the
+// mirrored view and PNG encoding. Also writes the images when given --out.
+//   bench_render [--out DIR] [--size WxH] [--h MM] [--x MM] [--repeat N]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+
+#include <vca/common/log.hpp>
+#include <vca/common/units.hpp>
+#include <vca/render/image.hpp>
+#include <vca/render/plot.hpp>
+
+#include "demo_field.hpp"
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+long minor_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+double cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1e3 * (u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-3 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_dir;
+  int W = 1920, H = 1080, repeat = 5;
+  double h_mm = 0.5, x_mm = 20.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "missing value after %s\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--out") out_dir = next();
+    else if (a == "--size") {
+      if (std::sscanf(next().c_str(), "%dx%d", &W, &H) != 2) return 2;
+    } else if (a == "--h") h_mm = std::stod(next());
+    else if (a == "--x") x_mm = std::stod(next());
+    else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
+    else {
+      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--h MM] [--x MM] [--repeat N]\n");
+      return 2;
+    }
+  }
+  if (std::getenv("VCA_RENDER_DEBUG")) vca::log::set_level(vca::log::Level::Debug);
+  using vca::units::mm;
+  auto t0 = Clock::now();
+  const vca::demo::DemoCase d = vca::demo::cvca_demo(h_mm * mm, x_mm * mm);
+  const double t_field = ms_since(t0);
+  std::printf("demo mesh: %zu P2 triangles, %zu nodes (field evaluation %.0f ms, not part of rendering)\n",
+              d.mesh.num_triangles(), d.mesh.nodes.size(), t_field);
+
+  vca::render::PlotOptions opt;
+  opt.width = W;
+  opt.height = H;
+  opt.title = d.title;
+
+  long pf0 = minor_faults();
+  double cpu0 = cpu_ms();
+  t0 = Clock::now();
+  vca::render::Renderer renderer;
+  const double t_ctx = ms_since(t0);
+  t0 = Clock::now();
+  auto fd = renderer.flux_density(d.mesh, d.psi, d.B, opt);
+  const double t_cold = ms_since(t0);
+  std::printf("flux_density %dx%d cold: %.0f ms (+ %.0f ms context creation) = %.0f ms wall, %.0f ms CPU, %ld page faults;"
+              " %zu sub-triangles (level <= %d), %zu flux lines\n",
+              W, H, t_cold, t_ctx, t_cold + t_ctx, cpu_ms() - cpu0, minor_faults() - pf0, fd.sub_triangles, fd.subdivision,
+              fd.psi_levels.size());
+  pf0 = minor_faults();
+  cpu0 = cpu_ms();
+  std::vector<double> warm, sat, mir, png;
+  vca::render::SaturationImage si;
+  vca::render::FluxDensityImage mi;
+  vca::render::PlotOptions mopt = opt;
+  mopt.mirror = true;
+  for (int k = 0; k < repeat; ++k) {
+    t0 = Clock::now();
+    fd = renderer.flux_density(d.mesh, d.psi, d.B, opt);
+    warm.push_back(ms_since(t0));
+    t0 = Clock::now();
+    si = renderer.saturation(d.mesh, d.psi, d.B, d.saturation, opt);
+    sat.push_back(ms_since(t0));
+    t0 = Clock::now();
+    mi = renderer.flux_density(d.mesh, d.psi, d.B, mopt);
+    mir.push_back(ms_since(t0));
+    t0 = Clock::now();
+    const auto tmp = std::filesystem::temp_directory_path() / "vca_bench_render.png";
+    vca::render::write_png(fd.image, tmp);
+    png.push_back(ms_since(t0));
+    std::filesystem::remove(tmp);
+  }
+  std::printf("warm (median of %d): flux_density %.0f ms, saturation %.0f ms, mirrored %.0f ms, write_png %.0f ms"
+              " (CPU %.0f ms, %ld page faults per repeat)\n",
+              repeat, median(warm), median(sat), median(mir), median(png), (cpu_ms() - cpu0) / repeat,
+              (minor_faults() - pf0) / repeat);
+  std::printf("saturation: max |B| = %.3f T = %.3f x knee at r = %.2f mm, z = %.2f mm\n", si.max_B, si.max_ratio,
+              si.max_at.x() / mm, si.max_at.y() / mm);
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    const std::filesystem::path dir(out_dir);
+    vca::render::write_png(fd.image, dir / "flux_density.png");
+    vca::render::write_png(si.image, dir / "saturation.png");
+    vca::render::write_png(mi.image, dir / "flux_density_mirror.png");
+    std::printf("wrote %s/{flux_density,saturation,flux_density_mirror}.png\n", out_dir.c_str());
+  }
+  return 0;
+}

@@ -1,0 +1,72 @@
+#pragma once
+// Steps both maps share: input checks, the visible part of the mesh and its sub-triangle levels,
+// pixel arrays, axes and colour bar (GL pass and text pass).
+#include <chrono>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <vca/render/plot.hpp>
+#include <vca/render/tessellate.hpp>
+
+#include "canvas.hpp"
+#include "font.hpp"
+#include "layout.hpp"
+
+namespace vca::render::detail {
+
+/// What a Renderer owns across calls.
+struct Resources {
+  GlContext gl;
+  Font regular{VCA_FONT_REGULAR};
+  Font bold{VCA_FONT_BOLD};
+};
+
+inline constexpr Rgb8 kText{25, 25, 25};
+inline constexpr Rgba kFrame{40, 40, 40, 255};
+
+/// Debug-level log of the time each phase of a plot took ("render: flux_density tessellate
+/// 12.3 ms"), for performance work (vca -v).
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(const char* plot);
+  void operator()(const char* phase);
+
+ private:
+  const char* plot_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+/// Throws std::invalid_argument unless each field has one finite value per node.
+void check_field(const mesh::TriMesh& mesh, std::span<const double> f, const char* name);
+
+/// Bounding boxes of the mesh and of its Normal regions (the automatic window's focus) [m].
+mesh::Box mesh_box(const mesh::TriMesh& mesh);
+mesh::Box focus_box(const mesh::TriMesh& mesh);
+
+/// Triangles whose bounding box meets the window (or its mirror image when mirrored).
+std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& window, bool mirror);
+
+/// Sub-triangle level per triangle (0 = not visible): 1 for order 1; for order 2 the fixed
+/// option, or the power of two that makes sub-triangle edges <= 6 px (2..16).
+std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector<char>& visible,
+                                    double px_per_m, int fixed);
+
+/// Pixel coordinates of the tessellation's points (2 floats each).
+std::vector<float> pixel_xy(const Tessellation& tess, const PlotFrame& f);
+/// Segments in pixel coordinates (4 floats each).
+std::vector<float> pixel_segments(const std::vector<Segment>& segs, const PlotFrame& f);
+
+/// The axis r = 0 of a mirrored view as a thin dash-dot line.
+void draw_symmetry_axis(Canvas& c, const Layout& L);
+/// Everything of the axes and the colour bar drawn with GL: frame, ticks, colour ramp outline.
+void draw_axes_gl(Canvas& c, const Layout& L);
+void draw_colorbar_gl(Canvas& c, const Layout& L, const std::vector<double>& ticks);
+/// Their text: tick labels, "r [mm]", "z [mm]", the colour bar's tick labels and its label.
+void draw_axes_text(Image& img, const Layout& L, const Font& font);
+void draw_colorbar_text(Image& img, const Layout& L, const std::vector<double>& ticks, int decimals,
+                        const std::string& label, const Font& font);
+void draw_titles(Image& img, const Layout& L, const std::string& title, const std::string& subtitle,
+                 const Resources& res);
+
+}  // namespace vca::render::detail

@@ -1,0 +1,18 @@
+#pragma once
+// The two maps, drawn with a Renderer's resources.
+#include <span>
+#include <vector>
+
+#include <vca/render/plot.hpp>
+
+#include "plot_common.hpp"
+
+namespace vca::render::detail {
+
+FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
+                                   std::span<const double> B, const PlotOptions& opt);
+SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
+                                std::span<const double> B, const std::vector<RegionSaturation>& regions,
+                                const PlotOptions& opt);
+
+}  // namespace vca::render::detail
