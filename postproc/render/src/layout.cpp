@@ -103,7 +103,7 @@ Layout compute_layout(const LayoutSpec& spec, const Font& font) {
     throw std::invalid_argument("render: the view window is empty (need r1 > r0 and z1 > z0)");
   Layout L;
   // Base size: 1/45 of the height (24 px at 1080 rows), narrower images scale by width.
-  L.s = std::clamp(std::min(H / 45.0, W / 70.0), 9.0, 48.0);
+  L.s = std::clamp(std::min(H / 45.0, W / 60.0), 10.0, 48.0);
   const double s = L.s;
   L.title_px = 1.2 * s;
   L.subtitle_px = 0.9 * s;

@@ -170,6 +170,8 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   if (bx < xmin) bx = std::clamp(mx - box_w / 2, xmin, std::max(xmin, xmax - box_w));
   if (by < f.y0 + 2) by = my + off;
   if (by + box_h > f.y1 - 2) by = std::max(f.y0 + 2, f.y1 - 2 - box_h);
+  out.marker_radius = marker_r;
+  if (out.max_in_view) out.label_box = {bx, by, bx + box_w, by + box_h};
 
   {
     Canvas c(res.gl, opt.width, opt.height);

@@ -7,6 +7,7 @@
 //   psi   = r A_phi [Wb/rad]: flux lines are its contours; the flux between two neighbouring
 //           lines is 2 pi dpsi [Wb] (T4.2)
 //   B_mag = |B| [T], a smooth (recovered) nodal field.
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -95,6 +96,8 @@ struct SaturationImage {
   int max_region = -1;        ///< region index of that node's iron triangle
   bool max_in_view = false;   ///< marker drawn (the max lies inside the window)
   bool saturated = false;     ///< max_ratio > 1
+  double marker_radius = 0;   ///< ring of the marker around max_at [px]
+  std::array<double, 4> label_box{};  ///< x0, y0, x1, y1 of the max label [px] (if max_in_view)
 };
 
 /// Title line "CASE: x = 12.0 mm, I = 1.80 A" (position [m], current per turn [A]).
