@@ -1,8 +1,28 @@
-# bench: see the issue that builds this module.
+# Benchmarks (not tests): run them by hand, record results in docs/performance.md.
+#   ./build/bench/bench_mesh
+#   ./build/bench/bench_optimize [quick]
+#   ./build/bench/bench_render [--out DIR] [--size WxH]
+find_package(benchmark REQUIRED)
 
-# Rendering (issue 5): timed driver (docs/performance.md "Rendering"); with --out it also writes
-# the example images of docs/images/. demo_field.cpp: analytic field until the solver lands.
+function(vca_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${name})
+endfunction()
+
+vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
+
+# NSGA-II on the paper's problem; pagmo 2 only here, as an independent cross-check on ZDT.
+#   ./build/bench/bench_optimize [quick]
+find_package(pagmo REQUIRED)
+vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::pagmo)
+
+# Rendering (issue 5): plain timed driver (docs/performance.md "Rendering"); with --out it also
+# writes the example images of docs/images/. demo_field.cpp: analytic field until the solver lands.
 find_package(Boost 1.74 REQUIRED)
 add_executable(bench_render bench_render.cpp demo_field.cpp)
 target_link_libraries(bench_render PRIVATE vca::render vca::mesh vca::common Boost::headers)
+target_compile_definitions(bench_render PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vca_set_warnings(bench_render)
