@@ -1,8 +1,10 @@
-// Timed driver for the renderer (issue 5): a 1920x1080 flux-density map of a paper-sized P2
-// mesh (the demo field of demo_field.hpp until the solver lands), cold (new OSMesa context,
-// shaders compiled on first use) and warm (context reused), plus the saturation map, the
-// mirrored view and PNG encoding. Also writes the images when given --out.
-//   bench_render [--out DIR] [--size WxH] [--h MM] [--x MM] [--repeat N]
+// Timed driver for the renderer (issue 5): a 1920x1080 flux-density map of the paper case's
+// CGAL P2 mesh (cases/paper_cvca.toml; field: the analytic air-core demo field of
+// demo_field.hpp until the solver lands), cold (new OSMesa context, shaders compiled on first
+// use) and warm (context reused), plus the saturation map, the mirrored view and PNG encoding.
+// Also writes the images when given --out.
+//   bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE | --tensor H_MM]
+//                [--knee T]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +16,8 @@
 #include <sys/resource.h>
 
 #include <vca/common/log.hpp>
+#include <vca/mesh/case_file.hpp>
+#include <vca/mesh/mesher.hpp>
 #include <vca/common/units.hpp>
 #include <vca/render/image.hpp>
 #include <vca/render/plot.hpp>
@@ -40,9 +44,9 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir;
+  std::string out_dir, case_file = std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml";
   int W = 1920, H = 1080, repeat = 5;
-  double h_mm = 0.5, x_mm = 20.0;
+  double h_mm = 0, x_mm = 20.0, knee = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -55,21 +59,36 @@ int main(int argc, char** argv) {
     if (a == "--out") out_dir = next();
     else if (a == "--size") {
       if (std::sscanf(next().c_str(), "%dx%d", &W, &H) != 2) return 2;
-    } else if (a == "--h") h_mm = std::stod(next());
+    } else if (a == "--tensor") h_mm = std::stod(next());
+    else if (a == "--case") case_file = next();
+    else if (a == "--knee") knee = std::stod(next());
     else if (a == "--x") x_mm = std::stod(next());
     else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
     else {
-      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--h MM] [--x MM] [--repeat N]\n");
+      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE | --tensor H_MM] [--knee T]\n");
       return 2;
     }
   }
   if (std::getenv("VCA_RENDER_DEBUG")) vca::log::set_level(vca::log::Level::Debug);
   using vca::units::mm;
   auto t0 = Clock::now();
-  const vca::demo::DemoCase d = vca::demo::cvca_demo(h_mm * mm, x_mm * mm);
+  vca::demo::DemoCase d;
+  if (h_mm > 0) {
+    d = vca::demo::cvca_demo(h_mm * mm, x_mm * mm);
+  } else {
+    const auto c = vca::mesh::load_case(case_file);
+    if (!c.cvca) {
+      std::fprintf(stderr, "%s is not a [cvca] case\n", case_file.c_str());
+      return 2;
+    }
+    d = vca::demo::cvca_demo_on(vca::mesh::generate_mesh(c.problem_at(x_mm * mm)), *c.cvca, x_mm * mm,
+                                c.cvca->core_material, c.name);
+  }
+  if (knee > 0)
+    for (auto& r : d.saturation) r.knee = knee;
   const double t_field = ms_since(t0);
-  std::printf("demo mesh: %zu P2 triangles, %zu nodes (field evaluation %.0f ms, not part of rendering)\n",
-              d.mesh.num_triangles(), d.mesh.nodes.size(), t_field);
+  std::printf("%s mesh: %zu P2 triangles, %zu nodes (meshing + field evaluation %.0f ms, not part of rendering)\n",
+              h_mm > 0 ? "tensor" : "CGAL", d.mesh.num_triangles(), d.mesh.nodes.size(), t_field);
 
   vca::render::PlotOptions opt;
   opt.width = W;

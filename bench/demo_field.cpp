@@ -178,35 +178,57 @@ DemoCase cvca_demo(double h, double x) {
   }
   mesh::make_order2(d.mesh);
 
-  // Sources. Magnet: an axially magnetised cylinder is equivalent to the surface current
-  // K = M = Br / mu0 on its side (linear magnet, mu_r ~ 1); the sheet sits h/4 inside the
-  // magnet's radius so that no node lies on its singular rim.
-  const double Br = 1.3;
-  const mesh::Box mag = pb.regions[static_cast<std::size_t>(pb.region_index("magnet"))].boundary.bounding_box();
-  std::vector<SheetSolenoid> sheets;
-  sheets.push_back({mag.r1 - 0.25 * h, mag.z0, mag.z1, Br / mu0});
+  const auto sources = cvca_sources(p, x, 0.25 * h);
+  sample_field(sources, d.mesh, d.psi, d.B);
   d.current = p.current();
-  const double NI = p.N * d.current;
-  for (int k = 0; k < 4; ++k)
-    sheets.push_back({coil.r0 + (k + 0.5) * (coil.r1 - coil.r0) / 4, coil.z0, coil.z1, NI / 4 / (coil.z1 - coil.z0)});
-  const std::size_t n = d.mesh.nodes.size();
-  d.psi.assign(n, 0.0);
-  d.B.assign(n, 0.0);
-  vca::parallel_for(n, [&](std::size_t i) {
-    const double r = d.mesh.nodes[i].x(), z = d.mesh.nodes[i].y();
-    double psi = 0;
-    Eigen::Vector2d B = Eigen::Vector2d::Zero();
-    for (const auto& s : sheets) {
-      psi += s.psi(r, z);
-      B += s.B(r, z);
-    }
-    d.psi[i] = psi;
-    d.B[i] = B.norm();
-  });
   d.saturation.assign(d.mesh.regions.size(), {});
   for (std::size_t r = 0; r < pb.regions.size(); ++r)
     if (pb.regions[r].material == p.core_material) d.saturation[r] = {true, 1.5};
   d.title = render::plot_title("paper_cvca (demo: analytic air-core field)", x, d.current);
+  return d;
+}
+
+std::vector<SheetSolenoid> cvca_sources(const mesh::CvcaParams& p, double x, double inset) {
+  const double Br = 1.3;
+  const double zm0 = p.x1 + p.x3, zm1 = zm0 + p.l_m;
+  std::vector<SheetSolenoid> sheets;
+  sheets.push_back({p.r_m - inset, zm0, zm1, Br / mu0});
+  const mesh::Box coil = p.coil_box(x);
+  const double NI = p.N * p.current();
+  for (int k = 0; k < 4; ++k)
+    sheets.push_back({coil.r0 + (k + 0.5) * (coil.r1 - coil.r0) / 4, coil.z0, coil.z1, NI / 4 / (coil.z1 - coil.z0)});
+  return sheets;
+}
+
+void sample_field(const std::vector<SheetSolenoid>& sources, const mesh::TriMesh& mesh, std::vector<double>& psi,
+                  std::vector<double>& B) {
+  const std::size_t n = mesh.nodes.size();
+  psi.assign(n, 0.0);
+  B.assign(n, 0.0);
+  vca::parallel_for(n, [&](std::size_t i) {
+    const double r = mesh.nodes[i].x(), z = mesh.nodes[i].y();
+    double ps = 0;
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();
+    for (const auto& s : sources) {
+      ps += s.psi(r, z);
+      b += s.B(r, z);
+    }
+    psi[i] = ps;
+    B[i] = b.norm();
+  });
+}
+
+DemoCase cvca_demo_on(mesh::TriMesh mesh, const mesh::CvcaParams& p, double x, const std::string& iron_material,
+                      const std::string& case_name) {
+  DemoCase d;
+  d.mesh = std::move(mesh);
+  if (d.mesh.order != 2) mesh::make_order2(d.mesh);
+  sample_field(cvca_sources(p, x, 0.25e-3), d.mesh, d.psi, d.B);
+  d.current = p.current();
+  d.saturation.assign(d.mesh.regions.size(), {});
+  for (std::size_t r = 0; r < d.mesh.regions.size(); ++r)
+    if (d.mesh.regions[r].material == iron_material) d.saturation[r] = {true, 1.5};
+  d.title = render::plot_title(case_name + " (demo: analytic air-core field)", x, d.current);
   return d;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <vca/mesh/cvca.hpp>
 #include <vca/mesh/tri_mesh.hpp>
 #include <vca/render/plot.hpp>
 
@@ -47,10 +48,24 @@ struct DemoCase {
   double current = 0;  ///< coil current per turn [A]
 };
 
-/// The paper CVCA (cases/paper_cvca.md) at coil position @p x [m]: regions from
-/// mesh::build_cvca, grid lines on every region edge, cells <= h [m] in and around the
-/// actuator (coarser outside); magnet = sheet of K = Br / mu0 (Br = 1.3 T) at r = r_m - h/4,
-/// coil = 4 sheets carrying N I. Fields evaluated on 2 threads (vca::parallel_for).
+/// Sources of the CVCA @p p at coil position @p x [m]: the magnet as the sheet K = Br / mu0
+/// (Br = 1.3 T, N42) at r = r_m - inset (an axially magnetised cylinder of mu_r ~ 1 is
+/// equivalent to that surface current; the inset keeps mesh nodes off its singular rim), the
+/// coil as 4 sheets across its thickness carrying N I.
+std::vector<SheetSolenoid> cvca_sources(const mesh::CvcaParams& p, double x, double inset);
+
+/// psi and |B| of @p sources at every node of @p mesh (2 threads, vca::parallel_for).
+void sample_field(const std::vector<SheetSolenoid>& sources, const mesh::TriMesh& mesh,
+                  std::vector<double>& psi, std::vector<double>& B);
+
+/// The paper CVCA (cases/paper_cvca.md) at coil position @p x [m] on a tensor-product mesh:
+/// regions from mesh::build_cvca, grid lines on every region edge, cells <= h [m] in and
+/// around the actuator (coarser outside), sources inset by h/4.
 DemoCase cvca_demo(double h, double x);
+
+/// The same field on a given mesh of the CVCA (e.g. generate_mesh of cases/paper_cvca.toml),
+/// sources inset by 0.25 mm; iron = regions whose material is @p iron_material (knee 1.5 T).
+DemoCase cvca_demo_on(mesh::TriMesh mesh, const mesh::CvcaParams& p, double x, const std::string& iron_material,
+                      const std::string& case_name);
 
 }  // namespace vca::demo

@@ -125,8 +125,8 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
     for (int side = 0; side < (opt.mirror ? 2 : 1); ++side) {
       c.mirror(side == 1, axis_x);
       c.map_triangles(tess.tri.size(), fill);
-      c.lines(outline_xy, {255, 255, 255, 200}, static_cast<float>(1.4 * L.line_w));
-      c.lines(flux_xy, {0, 0, 0, 230}, static_cast<float>(L.line_w));
+      c.lines(outline_xy, {235, 235, 235, 255}, static_cast<float>(1.4 * L.line_w));
+      c.lines(flux_xy, {10, 10, 10, 255}, static_cast<float>(L.line_w));
     }
     c.mirror(false);
     if (opt.mirror) draw_symmetry_axis(c, L);

@@ -64,8 +64,9 @@ std::string format_flux(double wb) {
 namespace {
 
 // The automatic window: the focus box plus 8 % of its larger side, inside the mesh, then widened
-// towards the plot area's aspect ratio as far as the mesh reaches (more of the surrounding field
-// instead of white space).
+// towards the plot area's aspect ratio (more of the surrounding field instead of white space),
+// but to at most 1.6 times its extent along that axis and never beyond the mesh: a tall
+// actuator in a wide image keeps some white space rather than showing mostly empty air.
 mesh::Box auto_window(const LayoutSpec& spec, double aspect) {
   const mesh::Box& m = spec.mesh_box;
   mesh::Box w = spec.focus;
@@ -74,9 +75,10 @@ mesh::Box auto_window(const LayoutSpec& spec, double aspect) {
        std::min(m.z1, w.z1 + pad)};
   const double r_max = m.r1;
   if (spec.mirror) w.r0 = -w.r1;
+  constexpr double kMaxGrow = 1.6;
   const double ww = w.r1 - w.r0, wh = w.z1 - w.z0;
   if (ww < aspect * wh) {
-    const double extra = aspect * wh - ww;
+    const double extra = std::min(aspect * wh, kMaxGrow * ww) - ww;
     if (spec.mirror) {
       w.r1 = std::min(r_max, w.r1 + extra / 2);
       w.r0 = -w.r1;
@@ -84,7 +86,7 @@ mesh::Box auto_window(const LayoutSpec& spec, double aspect) {
       w.r1 = std::min(r_max, w.r1 + extra);
     }
   } else {
-    const double extra = ww / aspect - wh;
+    const double extra = std::min(ww / aspect, kMaxGrow * wh) - wh;
     w.z0 -= extra / 2;
     w.z1 += extra / 2;
     if (w.z0 < m.z0) w.z1 = std::min(m.z1, w.z1 + (m.z0 - w.z0)), w.z0 = m.z0;

@@ -131,7 +131,7 @@ void draw_symmetry_axis(Canvas& c, const Layout& L) {
     const double yd = y + dash + gap;
     if (yd < f.y1) xy.insert(xy.end(), {float(x), float(yd), float(x), float(std::min(f.y1, yd + dot))});
   }
-  c.lines(xy, {20, 20, 20, 200}, static_cast<float>(L.line_w));
+  c.lines(xy, {40, 40, 40, 255}, static_cast<float>(L.line_w));
 }
 
 void draw_axes_gl(Canvas& c, const Layout& L) {

@@ -49,6 +49,7 @@ void push_xy(std::vector<float>& xy, const PlotFrame& f, const mesh::Point& p) {
 SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
                                 std::span<const double> B, const std::vector<RegionSaturation>& regions,
                                 const PlotOptions& opt) {
+  PhaseTimer lap("saturation");
   check_field(mesh, psi, "psi");
   check_field(mesh, B, "B_mag");
   if (regions.size() != mesh.regions.size())
@@ -99,6 +100,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   const std::vector<char> vis = visible_triangles(mesh, f.window, opt.mirror);
   const std::vector<int> level = subdivision_levels(mesh, vis, f.px_per_m, opt.subdivision);
   const Tessellation tess = tessellate(mesh, edges, {psi, B}, level);
+  lap("layout+tessellate");
 
   // Iron sub-triangles with their own ratio values (the knee can differ between regions, so
   // values are per sub-triangle vertex), the clipped parts above the knee, the knee contour.
@@ -185,7 +187,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
       c.map_triangles(iron_xyt);
       c.triangles(above_xy, kSaturated);
       c.hatched_triangles(above_xy, kHatch, hatch_period, hatch_width);
-      c.lines(flux_xy, {90, 90, 90, 160}, static_cast<float>(0.8 * L.line_w));
+      c.lines(flux_xy, {110, 110, 110, 255}, static_cast<float>(0.8 * L.line_w));
       c.lines(knee_xy, {0, 0, 0, 255}, static_cast<float>(1.5 * L.line_w));
       c.lines(outline_xy, {30, 30, 30, 255}, static_cast<float>(1.3 * L.line_w));
     }
@@ -227,7 +229,9 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
     c.triangles(box, kSaturated);
     c.hatched_triangles(box, kHatch, hatch_period, hatch_width);
     c.rect_outline(f.cbar_x0, L.cbar_box_y0, f.cbar_x1, L.cbar_box_y1, kFrame, static_cast<float>(std::max(1.0, L.s / 16.0)));
+    lap("gl submit");
     out.image = c.read();
+    lap("gl finish+read");
   }
   draw_axes_text(out.image, L, res.regular);
   bool one_knee = true;
@@ -258,6 +262,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
     sub += fmt::format("; max at r = {:.1f}, z = {:.1f} mm, outside the view", out.max_at.x() / units::mm,
                        out.max_at.y() / units::mm);
   draw_titles(out.image, L, opt.title, sub, res);
+  lap("text");
   out.frame = f;
   return out;
 }

@@ -37,7 +37,8 @@ std::vector<RegionSaturation> saturation_regions(
 struct PlotOptions {
   int width = 1920, height = 1080;  ///< image size [px], each 64..8192
   /// View window [m]. Unset: the bounding box of the regions of kind Normal plus 8 % margin,
-  /// widened to the plot's aspect ratio as far as the mesh reaches. With mirror, r0 may be < 0.
+  /// widened towards the plot's aspect ratio by at most 1.6 x and within the mesh. With
+  /// mirror, r0 may be < 0.
   std::optional<mesh::Box> window;
   bool mirror = false;  ///< also draw the mirror image r -> -r (the full r-z plane, paper Fig. 6)
   std::string title;    ///< first title line, e.g. plot_title(case, x, I)
