@@ -3,8 +3,8 @@
 // demo_field.hpp until the solver lands), cold (new OSMesa context, shaders compiled on first
 // use) and warm (context reused), plus the saturation map, the mirrored view and PNG encoding.
 // Also writes the images when given --out.
-//   bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE | --tensor H_MM]
-//                [--knee T]
+//   bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] [--mesh-size MM]
+//                [--tensor H_MM] [--knee T]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -46,7 +46,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   std::string out_dir, case_file = std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml";
   int W = 1920, H = 1080, repeat = 5;
-  double h_mm = 0, x_mm = 20.0, knee = 0;
+  double h_mm = 0, x_mm = 20.0, knee = 0, mesh_mm = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -62,10 +62,11 @@ int main(int argc, char** argv) {
     } else if (a == "--tensor") h_mm = std::stod(next());
     else if (a == "--case") case_file = next();
     else if (a == "--knee") knee = std::stod(next());
+    else if (a == "--mesh-size") mesh_mm = std::stod(next());
     else if (a == "--x") x_mm = std::stod(next());
     else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
     else {
-      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE | --tensor H_MM] [--knee T]\n");
+      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] [--mesh-size MM] [--tensor H_MM] [--knee T]\n");
       return 2;
     }
   }
@@ -81,8 +82,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s is not a [cvca] case\n", case_file.c_str());
       return 2;
     }
-    d = vca::demo::cvca_demo_on(vca::mesh::generate_mesh(c.problem_at(x_mm * mm)), *c.cvca, x_mm * mm,
-                                c.cvca->core_material, c.name);
+    auto pb = c.problem_at(x_mm * mm);
+    if (mesh_mm > 0) {  // finer than the case's own mesh: global size and every region size
+      pb.mesh.size = mesh_mm * mm;
+      for (auto& [name, size] : pb.mesh.region_size) size = std::min(size, mesh_mm * mm);
+    }
+    d = vca::demo::cvca_demo_on(vca::mesh::generate_mesh(pb), *c.cvca, x_mm * mm, c.cvca->core_material, c.name);
   }
   if (knee > 0)
     for (auto& r : d.saturation) r.knee = knee;

@@ -5,11 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include <vca/mesh/tri_mesh.hpp>
 #include <vca/render/colormap.hpp>
+#include <vca/render/image.hpp>
 #include <vca/render/plot.hpp>
 
 namespace vca::render::test {
@@ -37,6 +40,12 @@ inline int channel_diff(Rgb8 a, Rgb8 b) {
   return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
 }
 inline double luma(Rgb8 c) { return (c.r + c.g + c.b) / 3.0; }
+
+/// With VCA_TEST_IMAGE_DIR set, keep the image a test checks (for a human look on failure;
+/// docs/images/test_*.png were made this way).
+inline void save_if_asked(const Image& img, const std::string& name) {
+  if (const char* dir = std::getenv("VCA_TEST_IMAGE_DIR")) write_png(img, std::filesystem::path(dir) / (name + ".png"));
+}
 
 /// One OSMesa context for all tests of a suite (ctest runs each test in its own process).
 class RendererTest : public ::testing::Test {

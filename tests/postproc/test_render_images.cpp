@@ -63,6 +63,7 @@ TEST_F(RenderImages, ColoursAtPixelsOfKnownFluxDensity) {
         ++checked;
       }
     EXPECT_GT(checked, 1000);
+    vca::render::test::save_if_asked(img.image, order == 1 ? "test_ramp_p1" : "test_ramp_p2");
     RecordProperty(order == 1 ? "worst_channel_diff_p1" : "worst_channel_diff_p2", worst);
   }
 }
@@ -79,10 +80,14 @@ TEST_F(RenderImages, ColourBarRangeTicksAndColours) {
   ASSERT_GE(fr.cbar_ticks.size(), 3u);
   for (double v : fr.cbar_ticks) EXPECT_TRUE(v >= fr.cbar_lo - 1e-12 && v <= fr.cbar_hi + 1e-12);
   const int xc = static_cast<int>(0.5 * (fr.cbar_x0 + fr.cbar_x1));
+  int worst = 0;
   for (int j = static_cast<int>(fr.cbar_y0) + 3; j < fr.cbar_y1 - 3; j += 5) {
     const double v = fr.cbar_lo + (fr.cbar_y1 - (j + 0.5)) / (fr.cbar_y1 - fr.cbar_y0) * (fr.cbar_hi - fr.cbar_lo);
-    EXPECT_LE(channel_diff(img.image.at(xc, j), viridis(v / fr.cbar_hi)), 3) << "row " << j << " value " << v;
+    const int d = channel_diff(img.image.at(xc, j), viridis(v / fr.cbar_hi));
+    EXPECT_LE(d, 3) << "row " << j << " value " << v;
+    worst = std::max(worst, d);
   }
+  RecordProperty("worst_channel_diff_colour_bar", worst);
   // Tick marks (dark) just right of the bar at each tick, none halfway between ticks.
   const int xt = static_cast<int>(fr.cbar_x1 + 2);
   for (std::size_t k = 0; k < fr.cbar_ticks.size(); ++k) {
@@ -102,11 +107,13 @@ TEST_F(RenderImages, ColourBarRangeTicksAndColours) {
 TEST_F(RenderImages, FluxLinesAtAnalyticContourRadii) {
   const double B0 = 1.0;
   for (int order : {2, 1}) {
+    double worst = 0;
     const auto f = box_field(order, [&](double r, double) { return 0.5 * B0 * r * r; }, [&](double, double) { return B0; });
     PlotOptions o = small(800, 600);
     o.window = vca::mesh::Box{0, 40 * mm, 0, 30 * mm};
     o.flux_lines = 12;
     const auto img = renderer().flux_density(f.mesh, f.psi, f.B, o);
+    vca::render::test::save_if_asked(img.image, order == 1 ? "test_flux_lines_p1" : "test_flux_lines_p2");
     const PlotFrame& fr = img.frame;
     ASSERT_GT(img.dpsi, 0);
     // 2 pi dpsi is a 1-2-5 multiple of a power of ten [Wb].
@@ -141,8 +148,10 @@ TEST_F(RenderImages, FluxLinesAtAnalyticContourRadii) {
         const double rk = fr.r_of(inside[k]);
         const double tol = 1.0 + (order == 1 ? (2 * mm) * (2 * mm) / (8 * rk) * fr.px_per_m : 0.0);
         EXPECT_NEAR(centres[k], inside[k], tol) << "order " << order << " line " << k << " r = " << rk / mm << " mm";
+        worst = std::max(worst, std::abs(centres[k] - inside[k]));
       }
     }
+    RecordProperty(order == 1 ? "worst_line_offset_px_p1" : "worst_line_offset_px_p2", std::to_string(worst));
   }
 }
 
@@ -186,14 +195,17 @@ TEST_F(RenderImages, MirrorViewIsSymmetricAboutTheAxis) {
   const PlotFrame& fr = img.frame;
   const double axis = fr.x_of(0.0);
   EXPECT_NEAR(axis, 0.5 * (fr.x0 + fr.x1), 1e-9);
-  int checked = 0;
+  int checked = 0, worst = 0;
   for (int j = static_cast<int>(fr.y0) + 4; j < fr.y1 - 4; j += 9)
     for (int i = static_cast<int>(axis) + 6; i < fr.x1 - 4; i += 9) {
       const int im = static_cast<int>(std::floor(2 * axis - (i + 0.5)));  // pixel whose centre mirrors i's
-      EXPECT_LE(channel_diff(img.image.at(i, j), img.image.at(im, j)), 4) << i << "," << j;
+      const int d = channel_diff(img.image.at(i, j), img.image.at(im, j));
+      EXPECT_LE(d, 4) << i << "," << j;
+      worst = std::max(worst, d);
       ++checked;
     }
   EXPECT_GT(checked, 500);
+  RecordProperty("worst_channel_diff_mirror", worst);
 }
 
 TEST_F(RenderImages, TitleAndLabelsAreRealText) {

@@ -62,6 +62,7 @@ TEST_F(RenderSaturation, MaximumKneeRegionAndColours) {
   o.height = 600;
   o.window = vca::mesh::Box{0, 40 * mm, 0, 30 * mm};
   const auto img = renderer().saturation(c.f.mesh, c.f.psi, c.f.B, c.sat, o);
+  vca::render::test::save_if_asked(img.image, "test_saturation");
   const PlotFrame& fr = img.frame;
   // The maximum: the node (10, 20) mm with 2 T, ratio 2 / 1.5.
   EXPECT_TRUE(img.any_iron);
@@ -90,7 +91,7 @@ TEST_F(RenderSaturation, MaximumKneeRegionAndColours) {
   // Every iron pixel: below the knee (>= 3 px from the knee circle) viridis(|B| / knee) within 3
   // (as for the flux-density map); above it red or hatch black. Non-iron regions flat grey.
   const double R_knee = std::sqrt(0.5 / 2000.0);
-  int below = 0, above = 0, hatch = 0, grey = 0;
+  int below = 0, above = 0, hatch = 0, grey = 0, worst_iron = 0;
   for (int j = static_cast<int>(fr.y0) + 4; j < fr.y1 - 4; j += 3)
     for (int i = static_cast<int>(fr.x0) + 4; i < fr.x1 - 4; i += 3) {
       if (near_marker_or_label(i, j)) continue;
@@ -104,7 +105,9 @@ TEST_F(RenderSaturation, MaximumKneeRegionAndColours) {
         EXPECT_EQ(px, (Rgb8{g, g, g})) << "non-iron at r = " << r / mm << " mm";
         ++grey;
       } else if (d_px > 3) {
-        EXPECT_LE(channel_diff(px, viridis(paraboloid(r, z) / 1.5)), 3) << "iron at " << r / mm << ", " << z / mm;
+        const int d = channel_diff(px, viridis(paraboloid(r, z) / 1.5));
+        EXPECT_LE(d, 3) << "iron at " << r / mm << ", " << z / mm;
+        worst_iron = std::max(worst_iron, d);
         ++below;
       } else if (d_px < -3) {
         EXPECT_TRUE(saturated_colour(px)) << "saturated iron at " << r / mm << ", " << z / mm;
@@ -132,6 +135,8 @@ TEST_F(RenderSaturation, MaximumKneeRegionAndColours) {
   }
   ASSERT_GE(first, 0);
   EXPECT_NEAR(first + 0.5, fr.x_of(r_edge), 2.5);  // the black knee line, width ~1.3 px
+  RecordProperty("knee_edge_offset_px", std::to_string(first + 0.5 - fr.x_of(r_edge)));
+  RecordProperty("worst_iron_channel_diff", worst_iron);
 
   // Marker: the cross is black at the maximum's pixel; the label box is light with dark text.
   EXPECT_LT(luma(img.image.at(static_cast<int>(mx), static_cast<int>(my))), 80);
