@@ -258,6 +258,23 @@ TEST_F(RenderImages, AutomaticWindowFramesTheModel) {
   EXPECT_LE(w.z1, 30 * mm + 1e-12);
 }
 
+// The open-boundary shell carries the mapped field: it is neither drawn nor part of B_max.
+TEST_F(RenderImages, ShellIsNotDrawn) {
+  auto f = box_field(2, [](double, double) { return 1e-4; }, ramp);
+  f.mesh.regions.push_back({"shell", "air", vca::mesh::RegionKind::Shell});
+  for (std::size_t t = 0; t < f.mesh.num_triangles(); ++t)
+    if (f.mesh.centroid(t).x() > 30 * mm) f.mesh.tri_region[t] = 1;
+  for (std::size_t i = 0; i < f.mesh.nodes.size(); ++i)
+    if (f.mesh.nodes[i].x() > 30.5 * mm) f.B[i] = 100.0;
+  PlotOptions o = small();
+  o.window = vca::mesh::Box{0, 40 * mm, 0, 30 * mm};
+  const auto img = renderer().flux_density(f.mesh, f.psi, f.B, o);
+  EXPECT_NEAR(img.B_max_in_view, ramp(30 * mm, 30 * mm), 1e-12);
+  const PlotFrame& fr = img.frame;
+  const int i = static_cast<int>(fr.x_of(35 * mm)), j = static_cast<int>(fr.y_of(15 * mm));
+  EXPECT_EQ(img.image.at(i, j), (Rgb8{255, 255, 255}));
+}
+
 TEST_F(RenderImages, RejectsBadInput) {
   const auto f = box_field(2, [](double r, double) { return 0.5 * r * r; }, ramp);
   std::vector<double> short_B(f.B.begin(), f.B.end() - 1);

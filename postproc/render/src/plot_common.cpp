@@ -62,6 +62,8 @@ mesh::Box focus_box(const mesh::TriMesh& mesh) {
 std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& w, bool mirror) {
   std::vector<char> vis(mesh.num_triangles(), 0);
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
+    // The open-boundary shell carries the mapped (computational) field, not the physical one.
+    if (mesh.regions[static_cast<std::size_t>(mesh.tri_region[t])].kind == mesh::RegionKind::Shell) continue;
     double r0 = 1e300, r1 = -1e300, z0 = 1e300, z1 = -1e300;
     const int n = mesh.order == 2 ? 6 : 3;
     for (int k = 0; k < n; ++k) {

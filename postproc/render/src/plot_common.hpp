@@ -44,7 +44,8 @@ void check_field(const mesh::TriMesh& mesh, std::span<const double> f, const cha
 mesh::Box mesh_box(const mesh::TriMesh& mesh);
 mesh::Box focus_box(const mesh::TriMesh& mesh);
 
-/// Triangles whose bounding box meets the window (or its mirror image when mirrored).
+/// Triangles whose bounding box meets the window (or its mirror image when mirrored), except
+/// those of the open-boundary shell (its fields are the mapped ones, not physical).
 std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& window, bool mirror);
 
 /// Sub-triangle level per triangle (0 = not visible): 1 for order 1; for order 2 the fixed
