@@ -171,6 +171,31 @@ TEST_F(RenderSaturation, BelowTheKneeNothingIsMarkedSaturated) {
   EXPECT_EQ(red, 0);
 }
 
+// Optional thin flux lines on the saturation map: psi = r^2 / 2, lines at r_k = sqrt(2 psi_k),
+// visible as grey pixels in the (near-white) air region.
+TEST_F(RenderSaturation, OptionalFluxLinesAtTheirRadii) {
+  const Case c = make_case();
+  PlotOptions o;
+  o.width = 800;
+  o.height = 600;
+  o.window = vca::mesh::Box{0, 40 * mm, 0, 30 * mm};
+  o.flux_per_line = 2 * 3.141592653589793 * 0.5 * (32 * mm) * (32 * mm);  // one line: r = 32 mm
+  o.flux_lines_on_saturation = true;
+  const auto with = renderer().saturation(c.f.mesh, c.f.psi, c.f.B, c.sat, o);
+  const PlotFrame& fr = with.frame;
+  const int j = static_cast<int>(fr.y_of(5 * mm));
+  double wsum = 0, xsum = 0;
+  for (int i = static_cast<int>(fr.x_of(31 * mm)); i < fr.x_of(33 * mm); ++i) {
+    const double w = 246 - luma(with.image.at(i, j));
+    if (w > 20) wsum += w, xsum += w * (i + 0.5);
+  }
+  ASSERT_GT(wsum, 0);
+  EXPECT_NEAR(xsum / wsum, fr.x_of(32 * mm), 1.0);
+  o.flux_lines_on_saturation = false;
+  const auto without = renderer().saturation(c.f.mesh, c.f.psi, c.f.B, c.sat, o);
+  EXPECT_EQ(without.image.at(static_cast<int>(fr.x_of(32 * mm)), j), (Rgb8{246, 246, 246}));
+}
+
 TEST_F(RenderSaturation, RegionsFromMaterials) {
   const Case c = make_case();
   std::map<std::string, vca::mesh::MaterialSpec> mats;

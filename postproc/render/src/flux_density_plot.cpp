@@ -15,23 +15,7 @@
 namespace vca::render::detail {
 
 namespace {
-
 constexpr double kTwoPi = 2 * std::numbers::pi;
-
-// Flux-line spacing (T4.2): the flux through the disc of radius r at height z is
-// Phi(r, z) = 2 pi psi(r, z), so lines at psi_k = k dpsi carry 2 pi dpsi [Wb] between neighbours.
-// Automatic spacing: the 1-2-5 value of 2 pi dpsi nearest to 2 pi (psi_max - psi_min) / N.
-double choose_dpsi(double psi_min, double psi_max, const PlotOptions& opt) {
-  if (opt.flux_per_line) {
-    if (!(*opt.flux_per_line > 0)) throw std::invalid_argument("render: flux_per_line must be positive");
-    return *opt.flux_per_line / kTwoPi;
-  }
-  if (opt.flux_lines < 1) throw std::invalid_argument("render: flux_lines must be at least 1");
-  const double range = psi_max - psi_min;
-  if (!(range > 0)) return 0;
-  return nearest_125(kTwoPi * range / opt.flux_lines) / kTwoPi;
-}
-
 }  // namespace
 
 FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
@@ -79,17 +63,8 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   const TickSet cticks = nice_ticks(f.cbar_lo, f.cbar_hi, std::max(3, static_cast<int>((f.cbar_y1 - f.cbar_y0) / (3 * L.s))));
   f.cbar_ticks = cticks.values;
 
-  // Flux lines.
-  if (psi_min <= psi_max) out.dpsi = choose_dpsi(psi_min, psi_max, opt);
-  if (out.dpsi > 0) {
-    const double k0 = std::ceil(psi_min / out.dpsi), k1 = std::floor(psi_max / out.dpsi);
-    if (k1 - k0 > 2000) throw std::invalid_argument("render: more than 2000 flux lines in view; raise flux_per_line");
-    // A level at the extreme psi in view touches the field only where it is extreme (psi = 0
-    // on the axis r = 0): a degenerate contour, not a flux line.
-    const double eps = 1e-9 * (psi_max - psi_min);
-    for (double k = k0; k <= k1; k += 1)
-      if (k * out.dpsi > psi_min + eps && k * out.dpsi < psi_max - eps) out.psi_levels.push_back(k * out.dpsi);
-  }
+  // Flux lines (T4.2).
+  if (psi_min <= psi_max) out.psi_levels = flux_levels(psi_min, psi_max, opt, out.dpsi);
 
   lap("layout+ranges");
   const std::vector<int> level = subdivision_levels(mesh, vis, f.px_per_m, opt.subdivision);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -80,6 +81,8 @@ std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& 
 
 std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector<char>& visible,
                                     double px_per_m, int fixed) {
+  if (fixed != 0 && (fixed < 1 || fixed > 16 || (fixed & (fixed - 1)) != 0))
+    throw std::invalid_argument(fmt::format("render: subdivision {} is not 0 (automatic) or a power of two 1..16", fixed));
   std::vector<int> level(mesh.num_triangles(), 0);
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     if (!visible[t]) continue;
@@ -103,13 +106,24 @@ std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector
   return level;
 }
 
-std::vector<float> pixel_xy(const Tessellation& tess, const PlotFrame& f) {
-  std::vector<float> xy(tess.points.size() * 2);
-  for (std::size_t i = 0; i < tess.points.size(); ++i) {
-    xy[2 * i] = static_cast<float>(f.x_of(tess.points[i].x()));
-    xy[2 * i + 1] = static_cast<float>(f.y_of(tess.points[i].y()));
+std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOptions& opt, double& dpsi) {
+  constexpr double two_pi = 2 * std::numbers::pi;
+  dpsi = 0;
+  if (opt.flux_per_line) {
+    if (!(*opt.flux_per_line > 0)) throw std::invalid_argument("render: flux_per_line must be positive");
+    dpsi = *opt.flux_per_line / two_pi;
+  } else {
+    if (opt.flux_lines < 1) throw std::invalid_argument("render: flux_lines must be at least 1");
+    if (psi_max > psi_min) dpsi = nearest_125(two_pi * (psi_max - psi_min) / opt.flux_lines) / two_pi;
   }
-  return xy;
+  std::vector<double> levels;
+  if (!(dpsi > 0) || !(psi_max > psi_min)) return levels;
+  const double k0 = std::ceil(psi_min / dpsi), k1 = std::floor(psi_max / dpsi);
+  if (k1 - k0 > 2000) throw std::invalid_argument("render: more than 2000 flux lines in view; raise flux_per_line");
+  const double eps = 1e-9 * (psi_max - psi_min);
+  for (double k = k0; k <= k1; k += 1)
+    if (k * dpsi > psi_min + eps && k * dpsi < psi_max - eps) levels.push_back(k * dpsi);
+  return levels;
 }
 
 std::vector<float> pixel_segments(const std::vector<Segment>& segs, const PlotFrame& f) {

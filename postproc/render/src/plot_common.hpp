@@ -53,8 +53,12 @@ std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& 
 std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector<char>& visible,
                                     double px_per_m, int fixed);
 
-/// Pixel coordinates of the tessellation's points (2 floats each).
-std::vector<float> pixel_xy(const Tessellation& tess, const PlotFrame& f);
+/// Flux-line levels psi_k = k dpsi inside (psi_min, psi_max) (T4.2): dpsi from
+/// opt.flux_per_line, else 2 pi dpsi = the 1-2-5 value nearest to 2 pi (psi_max - psi_min) /
+/// opt.flux_lines; levels at the extremes are degenerate (psi = 0 on the axis) and left out.
+/// Throws std::invalid_argument for bad options or more than 2000 levels.
+std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOptions& opt, double& dpsi);
+
 /// Segments in pixel coordinates (4 floats each).
 std::vector<float> pixel_segments(const std::vector<Segment>& segs, const PlotFrame& f);
 

@@ -138,15 +138,10 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   if (opt.flux_lines_on_saturation) {
     double lo = 1e300, hi = -1e300;
     for (double v : tess.values[0]) lo = std::min(lo, v), hi = std::max(hi, v);
-    if (hi > lo && opt.flux_lines > 0) {
-      const double dpsi = opt.flux_per_line ? *opt.flux_per_line / (2 * std::numbers::pi)
-                                            : nearest_125(2 * std::numbers::pi * (hi - lo) / opt.flux_lines) / (2 * std::numbers::pi);
-      std::vector<double> lv;
-      for (double k = std::ceil(lo / dpsi); k <= std::floor(hi / dpsi) && lv.size() < 2000; k += 1) lv.push_back(k * dpsi);
-      std::vector<Segment> all;
-      for (auto& segs : contour_segments(tess, 0, lv)) all.insert(all.end(), segs.begin(), segs.end());
-      flux_xy = pixel_segments(all, f);
-    }
+    double dpsi = 0;
+    std::vector<Segment> all;
+    for (auto& segs : contour_segments(tess, 0, flux_levels(lo, hi, opt, dpsi))) all.insert(all.end(), segs.begin(), segs.end());
+    flux_xy = pixel_segments(all, f);
   }
   const int hatch_period = opt.height >= 900 ? 16 : 8;
   const int hatch_width = opt.height >= 900 ? 3 : 2;

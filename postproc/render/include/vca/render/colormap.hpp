@@ -11,9 +11,9 @@ namespace vca::render {
 /// The 256 viridis entries, linear-in-index, sRGB components in [0, 1].
 const std::array<std::array<float, 3>, 256>& viridis_table();
 
-/// Colour of @p t in [0, 1] (clamped): piecewise-linear between the 256 entries placed at
-/// t_i = i / 255, then rounded to 8 bits. This is exactly what the renderer's 1-D texture does
-/// (texel centres at t_i, linear filtering), so tests can predict pixel colours from it.
+/// Colour of @p t in [0, 1] (clamped): piecewise-linear between the 8-bit entries
+/// (viridis_rgb8()) placed at t_i = i / 255, rounded. This is what the renderer's 1-D texture
+/// does (8-bit texels centred at t_i, linear filtering), so tests predict pixel colours from it.
 Rgb8 viridis(double t);
 
 /// 8-bit entries of the table (each component rounded once), as uploaded to the GPU texture.

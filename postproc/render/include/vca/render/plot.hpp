@@ -50,8 +50,8 @@ struct PlotOptions {
   std::optional<double> flux_per_line;
   /// Top of the |B| colour bar [T]; unset = max |B| over the nodes in view (fix it for frames).
   std::optional<double> B_max;
-  /// Sub-triangle level for order-2 meshes (power of two 2..16); 0 = automatic (sub-triangles
-  /// of about 6 px, at least 2 per edge). Order-1 meshes are drawn at level 1 (exact).
+  /// Sub-triangle level for order-2 meshes (a power of two 1..16); 0 = automatic (sub-triangle
+  /// edges <= 6 px, at least 2 per element edge). Order-1 meshes are drawn at level 1 (exact).
   int subdivision = 0;
   bool flux_lines_on_saturation = false;  ///< draw thin flux lines on the saturation map too
 };
