@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <vca/common/parallel.hpp>
 #include <vca/common/units.hpp>
 #include <vca/render/colormap.hpp>
 #include <vca/render/image.hpp>
@@ -235,6 +236,16 @@ TEST_F(RenderImages, SameInputSamePixels) {
   const auto a = renderer().flux_density(f.mesh, f.psi, f.B, small());
   const auto b = renderer().flux_density(f.mesh, f.psi, f.B, small());
   EXPECT_EQ(std::memcmp(a.image.rgba.data(), b.image.rgba.data(), a.image.rgba.size()), 0);
+}
+
+// One Renderer per thread (a parallel sweep): two threads create contexts and render at the
+// same time, each result equal to the single-threaded one.
+TEST(RenderThreads, OneRendererPerThread) {
+  const auto f = box_field(2, [](double r, double) { return 0.5 * r * r; }, ramp);
+  const auto ref = render_flux_density(f.mesh, f.psi, f.B, small());
+  std::vector<Image> got(4);
+  vca::parallel_for(got.size(), [&](std::size_t k) { got[k] = render_flux_density(f.mesh, f.psi, f.B, small()).image; }, 2);
+  for (const auto& g : got) EXPECT_EQ(std::memcmp(g.rgba.data(), ref.image.rgba.data(), g.rgba.size()), 0);
 }
 
 // The automatic window shows the Normal regions (here a core in a Background box) with margin
