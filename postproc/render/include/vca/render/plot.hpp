@@ -104,9 +104,10 @@ struct SaturationImage {
 /// Title line "CASE: x = 12.0 mm, I = 1.80 A" (position [m], current per turn [A]).
 std::string plot_title(const std::string& case_name, double x, double current);
 
-/// Renders images; owns one OSMesa context and the fonts, reused across calls (the context
-/// costs ~0.1 s to create and its shaders are compiled on first use). Not thread-safe: use one
-/// Renderer per thread. Throws std::runtime_error if OSMesa or the font are unavailable and
+/// Renders images; owns one OSMesa context, its frame buffer and the fonts, reused across calls
+/// (creating the context and compiling its shaders on first use costs tens of ms, the first
+/// touch of its buffers more: keep one Renderer for all frames of a sweep). Not thread-safe:
+/// use one Renderer per thread (tested). Throws std::runtime_error if OSMesa or the font are unavailable and
 /// std::invalid_argument on inconsistent input (field sizes, options).
 class Renderer {
  public:
@@ -116,7 +117,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// |B| shaded with viridis, flux lines (contours of psi), region outlines, axes in mm, colour
-  /// bar in T, title. Output file name used by the app: flux_density.png.
+  /// bar in T, title. Output file names for the app: flux_density.png, and with
+  /// options.mirror = true flux_density_mirror.png.
   FluxDensityImage flux_density(const mesh::TriMesh& mesh, std::span<const double> psi,
                                 std::span<const double> B_mag, const PlotOptions& options);
 
