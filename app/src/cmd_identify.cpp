@@ -81,7 +81,7 @@ void register_identify(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "identify", "Fit the second-order open-loop G(s) (paper eq. 17) to command/position data");
   sub->add_option("DATA", o->data, "CSV with t_s, V_cmd_V, x_mm (uniform sampling)")->required();
-  sub->add_option("-o,--output", o->out, "Output directory")->capture_default_str();
+  sub->add_option("-o,--out,--output", o->out, "Output directory")->capture_default_str();
   sub->add_option("--mass-g", o->mass_g, "Moving mass [g]: also report c, k_s and K_f");
   sub->add_option("--gain-A-per-V", o->gain_A_per_V, "Amplifier gain [A/V] for K_f")->capture_default_str();
   sub->callback([o, &action] { action = [o] { return run_identify(*o); }; });

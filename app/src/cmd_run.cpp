@@ -1,18 +1,100 @@
-// vca run CASE [-o DIR]: the main job on a case. It runs every stage that exists, in data-flow
-// order, into one output directory (README, "Main job"). For now: mesh.
+// vca run CASE [-o DIR]: the main job. Every stage, in data-flow order, into one directory
+// (README, "Main job"):
+//   mesh/      CGAL mesh at the case's coil position (mesh.vtu, mesh.json)
+//   solve/     nonlinear solve at that position (solution.vtu, solve.json)
+//   optimize/  NSGA-II on the analytic model, if the case has a [design] section
+// and run.json, a summary of every stage. Nothing is written unless every stage succeeds.
 #include "commands.hpp"
 
+#include <chrono>
+
 #include <vca/common/output_dir.hpp>
+#include <vca/common/progress.hpp>
 #include <vca/common/units.hpp>
+#include <vca/design/optimize.hpp>
+#include <vca/design/settings.hpp>
 #include <vca/mesh/case_file.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/mesh/vtu.hpp>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "mesh_report.hpp"
+#include "solve_report.hpp"
 
 namespace vca::app {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int run_main_job(const std::string& case_file, const std::string& out_dir) {
+  const auto t_all = std::chrono::steady_clock::now();
+  const mesh::Case c = mesh::load_case(case_file);
+  OutputDir out(out_dir);
+  nlohmann::ordered_json summary;
+  summary["case"] = c.name;
+  summary["case_file"] = case_file;
+  const double x = c.default_x();
+
+  // [1] + [2] mesh and nonlinear solve at the case's position.
+  auto t0 = std::chrono::steady_clock::now();
+  const SolveRun run = run_solve(c, x);
+  out.write("mesh/mesh.vtu", [&](std::ostream& s) { mesh::write_vtu(s, run.mesh); });
+  const auto mesh_json = mesh_report(c, run.problem, run.mesh, run.mesh_stats, x);
+  out.write_text("mesh/mesh.json", mesh_json.dump(2) + "\n");
+  fmt::print("[mesh]     {} triangles, {} nodes (P{}), min angle {:.2f} deg\n", run.mesh_stats.triangles,
+             run.mesh_stats.nodes, run.mesh.order, run.mesh_stats.min_angle_deg);
+  write_solve_outputs(out, "solve/", c, run);
+  const auto& s = run.solution;
+  fmt::print("[solve]    x = {:.1f} mm: {} unknowns, {} Newton iterations, B_max iron {:.3f} T, W' = {:.4g} J\n",
+             x / units::mm, s.dofs, s.newton_iterations, s.B_max_iron_T, s.coenergy_J);
+  summary["mesh"] = {{"triangles", run.mesh_stats.triangles},
+                     {"nodes", run.mesh_stats.nodes},
+                     {"min_angle_deg", run.mesh_stats.min_angle_deg}};
+  const auto solve_json = solve_report(c, run);
+  summary["solve"] = {{"x_mm", x / units::mm},
+                      {"dofs", s.dofs},
+                      {"newton_iterations", s.newton_iterations},
+                      {"energy_J", s.energy_J},
+                      {"coenergy_J", s.coenergy_J},
+                      {"B_max_iron_T", s.B_max_iron_T},
+                      {"coils", solve_json.value("coils", nlohmann::ordered_json::array())},
+                      {"wall_s", seconds_since(t0)}};
+
+  // [3] the design study, if the case asks for one.
+  if (c.root->contains("design")) {
+    t0 = std::chrono::steady_clock::now();
+    const design::DesignSettings ds = design::read_design_settings(c);
+    Progress bar("optimize", ds.nsga.max_generations);
+    const auto res = design::run_optimize(ds, [&](std::size_t, double) {
+      bar.tick();
+      return true;
+    });
+    bar.done();
+    design::write_optimize_outputs(res, out, "optimize/");
+    const auto& g = res.rounded.geo;
+    fmt::print("[optimize] {} generations, {} designs on the front; selected (rounded) r = {:.0f}, g = {:.0f}, "
+               "r_m = {:.0f}, l_m = {:.0f}, l = {:.0f} mm, J = {:.1f} A/mm^2\n",
+               res.nsga.generations, res.front.size(), g.r / units::mm, g.g / units::mm, g.r_m / units::mm,
+               g.l_m / units::mm, g.l / units::mm, g.J / units::A_per_mm2);
+    summary["optimize"] = {{"generations", res.nsga.generations},
+                           {"evaluations", res.nsga.evaluations},
+                           {"front_size", res.front.size()},
+                           {"wall_s", seconds_since(t0)}};
+  }
+
+  summary["wall_s"] = seconds_since(t_all);
+  out.write_text("run.json", summary.dump(2) + "\n");
+  out.commit();
+  fmt::print("main job done in {:.1f} s -> {}\n", seconds_since(t_all), out_dir);
+  return 0;
+}
+
+}  // namespace
 
 void register_run(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("run", "The main job: every stage on a case, into one directory");
@@ -23,23 +105,7 @@ void register_run(CLI::App& app, Action& action) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("CASE", o->case_file, "Case file (TOML)")->required();
   cmd->add_option("-o,--out", o->out, "Output directory")->capture_default_str();
-  cmd->callback([o, &action] {
-    action = [o] {
-      const mesh::Case c = mesh::load_case(o->case_file);
-      OutputDir out(o->out);
-      const double x = c.default_x();
-      const mesh::Problem pb = c.problem_at(x);
-      mesh::MeshStats stats;
-      const mesh::TriMesh m = mesh::generate_mesh(pb, &stats);
-      out.write("mesh/mesh.vtu", [&](std::ostream& s) { mesh::write_vtu(s, m); });
-      out.write_text("mesh/mesh.json", mesh_report(c, pb, m, stats, x).dump(2) + "\n");
-      fmt::print("[1] mesh: {} triangles, {} nodes, min angle {:.2f} deg\n", stats.triangles, stats.nodes,
-                 stats.min_angle_deg);
-      out.commit();
-      fmt::print("main job done -> {}\n", o->out);
-      return 0;
-    };
-  });
+  cmd->callback([o, &action] { action = [o] { return run_main_job(o->case_file, o->out); }; });
 }
 
 }  // namespace vca::app

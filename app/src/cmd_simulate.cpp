@@ -79,7 +79,7 @@ void register_simulate(CLI::App& app, Action& action) {
   sub->add_option("--tables", o->tables,
                   "K(x)/L(x) table CSV (x_mm, K_N_per_A, L_inc_mH or L_app_mH), e.g. the sweep's "
                   "table.csv; default: the case's dynamics.tables_csv");
-  sub->add_option("-o,--output", o->out, "Output directory")->capture_default_str();
+  sub->add_option("-o,--out,--output", o->out, "Output directory")->capture_default_str();
   sub->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
 }
 

@@ -322,11 +322,11 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   return png;
 }
 
-void write_optimize_outputs(const OptimizeResult& res, OutputDir& out) {
-  out.write_text("pareto.csv", pareto_csv_text(res));
-  out.write_text("optimize.json", optimize_json_text(res));
+void write_optimize_outputs(const OptimizeResult& res, OutputDir& out, const std::string& prefix) {
+  out.write_text(prefix + "pareto.csv", pareto_csv_text(res));
+  out.write_text(prefix + "optimize.json", optimize_json_text(res));
   const auto png = pareto_png(res);
-  out.write("pareto.png", [&](std::ostream& os) {
+  out.write(prefix + "pareto.png", [&](std::ostream& os) {
     os.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   });
 }

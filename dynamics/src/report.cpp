@@ -108,7 +108,7 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
 }
 
 void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
-                      const SimResult& r) {
+                      const SimResult& r, const std::string& prefix) {
   CsvTable csv;
   csv.columns = {"t_s",     "x_mm",     "v_m_per_s", "I_A",       "V_cmd_V",   "E_V",
                  "T_coil_C", "R_ohm",   "F_N",       "x_ref_mm",  "x_meas_mm", "V_amp_V",
@@ -119,8 +119,8 @@ void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTab
                         s.R, s.F, p.ctrl.closed_loop ? s.x_ref / units::mm : 0.0,
                         s.x_meas / units::mm, s.V_o, s.F_E, s.K, s.L / units::mH,
                         static_cast<double>(s.stop)});
-  out.write("sim.csv", [&](std::ostream& o) { write_csv(o, csv); });
-  out.write_text("sim.json", summary_json(p, tables, r));
+  out.write(prefix + "sim.csv", [&](std::ostream& o) { write_csv(o, csv); });
+  out.write_text(prefix + "sim.json", summary_json(p, tables, r));
 
   std::vector<double> t, x, xr, V, I, T;
   for (const auto& s : r.samples) {
@@ -130,7 +130,7 @@ void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTab
   const std::string loop = p.ctrl.closed_loop ? "closed loop" : "open loop";
   auto emit = [&](const std::string& name, plot::LinePlot lp) {
     const auto bytes = plot::encode_png(plot::render(lp));
-    out.write(name, [&](std::ostream& o) {
+    out.write(prefix + name, [&](std::ostream& o) {
       o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     });
   };

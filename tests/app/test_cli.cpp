@@ -52,3 +52,18 @@ TEST(Cli, BadCaseExitsTwoAndWritesNothing) {
   EXPECT_EQ(run_vca("mesh /nonexistent/case.toml -o " + dir.string()).code, 2);
   expect_no_output(dir);
 }
+
+TEST(Cli, MainJobWritesEveryStage) {
+  const auto dir = fresh_dir("cli_run");
+  const auto r = run_vca("run " + source("cases/paper_cvca.toml") + " -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"mesh/mesh.vtu", "mesh/mesh.json", "solve/solution.vtu", "solve/solve.json",
+                        "optimize/pareto.csv", "optimize/optimize.json", "optimize/pareto.png", "run.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  const auto j = read_json(dir / "run.json");
+  EXPECT_EQ(j["case"], "paper_cvca");
+  // The stage summaries repeat the stage files' numbers.
+  const auto s = read_json(dir / "solve/solve.json");
+  EXPECT_EQ(j["solve"]["dofs"], s["dofs"]);
+  EXPECT_DOUBLE_EQ(j["solve"]["coenergy_J"].get<double>(), s["coenergy_J"].get<double>());
+}

@@ -43,8 +43,8 @@ std::string optimize_json_text(const OptimizeResult& res);
 /// The Pareto picture (two projections: r over g, r_m over r) as PNG bytes.
 std::vector<unsigned char> pareto_png(const OptimizeResult& res);
 
-/// Stage pareto.csv, optimize.json and pareto.png in @p out (the caller commits).
-void write_optimize_outputs(const OptimizeResult& res, OutputDir& out);
+/// Stage pareto.csv, optimize.json and pareto.png in @p out under @p prefix (the caller commits).
+void write_optimize_outputs(const OptimizeResult& res, OutputDir& out, const std::string& prefix = "");
 
 /// The [cvca] section text (case-file units) of @p p.
 std::string cvca_toml_text(const mesh::CvcaParams& p);

@@ -19,8 +19,8 @@ StepMetrics position_metrics(const DynamicsParams& p, const SimResult& r);
 std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, const SimResult& r);
 
 /// Write sim.csv, sim.json, position.png, control_effort.png, current.png, temperature.png into
-/// @p out (staged; the caller commits).
+/// @p out under @p prefix (e.g. "simulate/"; staged, the caller commits).
 void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
-                      const SimResult& r);
+                      const SimResult& r, const std::string& prefix = "");
 
 }  // namespace vca::dynamics
