@@ -40,13 +40,13 @@ void make_order2(TriMesh& mesh) {
   mesh.order = 2;
 }
 
-TriMesh structured_rectangle(const Box& box, int nr, int nz, const std::string& region_name,
-                             const std::string& material) {
+TriMesh tensor_product_mesh(const std::vector<double>& rl, const std::vector<double>& zl,
+                            const std::string& region_name, const std::string& material) {
   TriMesh m;
+  const int nr = static_cast<int>(rl.size()) - 1, nz = static_cast<int>(zl.size()) - 1;
   auto id = [&](int i, int j) { return j * (nr + 1) + i; };
   for (int j = 0; j <= nz; ++j)
-    for (int i = 0; i <= nr; ++i)
-      m.nodes.emplace_back(box.r0 + (box.r1 - box.r0) * i / nr, box.z0 + (box.z1 - box.z0) * j / nz);
+    for (int i = 0; i <= nr; ++i) m.nodes.emplace_back(rl[static_cast<std::size_t>(i)], zl[static_cast<std::size_t>(j)]);
   m.num_vertices = m.nodes.size();
   for (int j = 0; j < nz; ++j)
     for (int i = 0; i < nr; ++i) {
@@ -61,7 +61,7 @@ TriMesh structured_rectangle(const Box& box, int nr, int nz, const std::string& 
     }
   m.tri_region.assign(m.tri.size(), 0);
   m.regions.push_back({region_name, material, RegionKind::Normal});
-  const BoundaryTag left = box.r0 == 0.0 ? BoundaryTag::Axis : BoundaryTag::Outer;
+  const BoundaryTag left = rl[0] == 0.0 ? BoundaryTag::Axis : BoundaryTag::Outer;
   for (int i = 0; i < nr; ++i) {
     m.boundary.push_back({{id(i, 0), id(i + 1, 0)}, -1, BoundaryTag::Outer});
     m.boundary.push_back({{id(i + 1, nz), id(i, nz)}, -1, BoundaryTag::Outer});
@@ -71,6 +71,14 @@ TriMesh structured_rectangle(const Box& box, int nr, int nz, const std::string& 
     m.boundary.push_back({{id(0, j + 1), id(0, j)}, -1, left});
   }
   return m;
+}
+
+TriMesh structured_rectangle(const Box& box, int nr, int nz, const std::string& region_name,
+                             const std::string& material) {
+  std::vector<double> rl, zl;
+  for (int i = 0; i <= nr; ++i) rl.push_back(box.r0 + (box.r1 - box.r0) * i / nr);
+  for (int j = 0; j <= nz; ++j) zl.push_back(box.z0 + (box.z1 - box.z0) * j / nz);
+  return tensor_product_mesh(rl, zl, region_name, material);
 }
 
 double min_angle_deg(const TriMesh& mesh) {

@@ -9,34 +9,7 @@
 namespace vca::test {
 
 mesh::TriMesh tensor_mesh(const std::vector<double>& rl, const std::vector<double>& zl, int order) {
-  mesh::TriMesh m;
-  const int nr = static_cast<int>(rl.size()) - 1, nz = static_cast<int>(zl.size()) - 1;
-  auto id = [&](int i, int j) { return j * (nr + 1) + i; };
-  for (int j = 0; j <= nz; ++j)
-    for (int i = 0; i <= nr; ++i) m.nodes.emplace_back(rl[static_cast<std::size_t>(i)], zl[static_cast<std::size_t>(j)]);
-  m.num_vertices = m.nodes.size();
-  for (int j = 0; j < nz; ++j)
-    for (int i = 0; i < nr; ++i) {
-      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if ((i + j) % 2 == 0) {
-        m.tri.push_back({a, b, c});
-        m.tri.push_back({a, c, d});
-      } else {
-        m.tri.push_back({a, b, d});
-        m.tri.push_back({b, c, d});
-      }
-    }
-  m.tri_region.assign(m.tri.size(), 0);
-  m.regions.push_back({"domain", "air", mesh::RegionKind::Normal});
-  const auto left = rl[0] == 0.0 ? mesh::BoundaryTag::Axis : mesh::BoundaryTag::Outer;
-  for (int i = 0; i < nr; ++i) {
-    m.boundary.push_back({{id(i, 0), id(i + 1, 0)}, -1, mesh::BoundaryTag::Outer});
-    m.boundary.push_back({{id(i + 1, nz), id(i, nz)}, -1, mesh::BoundaryTag::Outer});
-  }
-  for (int j = 0; j < nz; ++j) {
-    m.boundary.push_back({{id(nr, j), id(nr, j + 1)}, -1, mesh::BoundaryTag::Outer});
-    m.boundary.push_back({{id(0, j + 1), id(0, j)}, -1, left});
-  }
+  mesh::TriMesh m = mesh::tensor_product_mesh(rl, zl);
   if (order == 2) mesh::make_order2(m);
   return m;
 }

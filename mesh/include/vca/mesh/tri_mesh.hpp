@@ -55,6 +55,12 @@ struct TriMesh {
 /// Add edge mid-nodes (order 2) to an order-1 mesh; straight-sided elements.
 void make_order2(TriMesh& mesh);
 
+/// Tensor-product mesh on the lines r_lines x z_lines (strictly increasing) [m]: each cell split in
+/// two triangles with alternating diagonals, one region. Axis tag on r = 0 edges if
+/// r_lines[0] == 0, Outer elsewhere.
+TriMesh tensor_product_mesh(const std::vector<double>& r_lines, const std::vector<double>& z_lines,
+                            const std::string& region_name = "domain", const std::string& material = "air");
+
 /// Structured mesh of a rectangle (for tests): nr x nz cells, each split in two triangles
 /// (alternating diagonals), one region. Axis tag on r = 0 edges if r0 == 0, Outer elsewhere.
 TriMesh structured_rectangle(const Box& box, int nr, int nz, const std::string& region_name = "domain",
