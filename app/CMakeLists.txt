@@ -1,6 +1,17 @@
-# The `vca` command line. Each subcommand is one src/cmd_<name>.cpp, declared in commands.hpp
-# and registered in main.cpp.
+# The `vca` command line. Each subcommand is one src/cmd_<name>.cpp, declared in commands.hpp and
+# registered in main.cpp. The subcommands form the library vca_cli, so that tests can drive them
+# in-process through CLI11 as well as through the executable.
 find_package(CLI11 REQUIRED)
-add_executable(vca src/main.cpp src/cmd_run.cpp src/cmd_mesh.cpp src/mesh_report.cpp src/cmd_optimize.cpp)
-target_link_libraries(vca PRIVATE vca::mesh vca::design nlohmann_json::nlohmann_json CLI11::CLI11)
+add_library(vca_cli STATIC
+  src/cmd_run.cpp src/cmd_mesh.cpp src/mesh_report.cpp
+  src/cmd_solve.cpp src/solve_report.cpp
+  src/cmd_optimize.cpp
+  src/cmd_simulate.cpp src/cmd_identify.cpp)
+target_include_directories(vca_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vca_cli PUBLIC vca::mesh vca::solver vca::design vca::dynamics CLI11::CLI11
+                                     nlohmann_json::nlohmann_json)
+vca_set_warnings(vca_cli)
+
+add_executable(vca src/main.cpp)
+target_link_libraries(vca PRIVATE vca_cli)
 vca_set_warnings(vca)

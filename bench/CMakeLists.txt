@@ -1,6 +1,7 @@
 # Benchmarks (not tests): run them by hand, record results in docs/performance.md.
 #   ./build/bench/bench_mesh
 #   ./build/bench/bench_optimize [quick]
+#   ./build/bench/bench_dynamics [table.csv]   (plain timed driver)
 #   ./build/bench/bench_render [--out DIR] [--size WxH]
 find_package(benchmark REQUIRED)
 
@@ -14,10 +15,24 @@ endfunction()
 
 vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
 
+# Solver (issue 3): the timed nonlinear solve of the paper case (plain driver: phases, DOFs,
+# Newton iterations, memory) and the mesh refinement study behind the CVCA mesh defaults.
+#   ./build/bench/bench_solve [repeats]
+#   ./build/bench/solve_study conforming|band ORDER x_mm,... scale...
+foreach(b bench_solve solve_study)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE vca::solver)
+  target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${b})
+endforeach()
+
 # NSGA-II on the paper's problem; pagmo 2 only here, as an independent cross-check on ZDT.
 #   ./build/bench/bench_optimize [quick]
 find_package(pagmo REQUIRED)
 vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::pagmo)
+add_executable(bench_dynamics bench_dynamics.cpp)
+target_link_libraries(bench_dynamics PRIVATE vca::dynamics)
+vca_set_warnings(bench_dynamics)
 
 # Rendering (issue 5): plain timed driver (docs/performance.md "Rendering"); with --out it also
 # writes the example images of docs/images/. demo_field.cpp: analytic field until the solver lands.
