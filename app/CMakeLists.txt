@@ -6,9 +6,10 @@ add_library(vca_cli STATIC
   src/cmd_run.cpp src/cmd_mesh.cpp src/mesh_report.cpp
   src/cmd_solve.cpp src/solve_report.cpp
   src/cmd_optimize.cpp
-  src/cmd_simulate.cpp src/cmd_identify.cpp)
+  src/cmd_simulate.cpp src/cmd_identify.cpp
+  src/cmd_render.cpp src/render_stage.cpp)
 target_include_directories(vca_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vca_cli PUBLIC vca::mesh vca::solver vca::design vca::dynamics CLI11::CLI11
+target_link_libraries(vca_cli PUBLIC vca::mesh vca::solver vca::render vca::design vca::dynamics CLI11::CLI11
                                      nlohmann_json::nlohmann_json)
 vca_set_warnings(vca_cli)
 

@@ -20,5 +20,6 @@ void register_solve(CLI::App& app, Action& action);
 void register_optimize(CLI::App& app, Action& action);
 void register_simulate(CLI::App& app, Action& action);  // cmd_simulate.cpp (issue 7)
 void register_identify(CLI::App& app, Action& action);  // cmd_identify.cpp (issue 7)
+void register_render(CLI::App& app, Action& action);    // cmd_render.cpp (issue 5)
 
 }  // namespace vca::app

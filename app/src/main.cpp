@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   vca::app::register_optimize(app, action);
   vca::app::register_simulate(app, action);
   vca::app::register_identify(app, action);
+  vca::app::register_render(app, action);
 
   try {
     app.parse(argc, argv);

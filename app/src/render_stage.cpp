@@ -1,0 +1,172 @@
+#include "render_stage.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include <vca/common/error.hpp>
+#include <vca/common/toml_reader.hpp>
+#include <vca/common/units.hpp>
+#include <vca/render/image.hpp>
+#include <vca/solver/field.hpp>
+
+namespace vca::app {
+
+RenderSettings read_render_settings(const mesh::Case& c) {
+  RenderSettings s;
+  if (!c.root) return s;
+  const toml::node* node = c.root->get("render");
+  if (node == nullptr) return s;
+  const toml::table* table = node->as_table();
+  if (table == nullptr) {
+    TomlReader top(c.file.string(), *c.root);
+    top.fail("render", "must be a table ([render])");
+  }
+  TomlReader r(c.file.string(), *table, "render");
+  auto& o = s.options;
+  if (r.has("size_px")) {
+    const auto v = r.get_double_array("size_px");
+    if (v.size() != 2 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || v[0] < 64 || v[1] < 64 ||
+        v[0] > 8192 || v[1] > 8192)
+      r.fail("size_px", "must be [width, height] in pixels, each an integer in 64..8192");
+    o.width = static_cast<int>(v[0]);
+    o.height = static_cast<int>(v[1]);
+  }
+  if (r.has("window_mm")) {
+    const auto v = r.get_double_array("window_mm");
+    if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2]))
+      r.fail("window_mm", "must be [r0, r1, z0, z1] in mm with r1 > r0 and z1 > z0");
+    o.window = mesh::Box{v[0] * units::mm, v[1] * units::mm, v[2] * units::mm, v[3] * units::mm};
+  }
+  s.mirror_image = r.get_bool("mirror", s.mirror_image);
+  o.flux_lines = static_cast<int>(r.get_int("flux_lines", o.flux_lines));
+  if (o.flux_lines < 1 || o.flux_lines > 500) r.fail("flux_lines", "must be in 1..500");
+  if (r.has("flux_per_line_Wb")) o.flux_per_line = r.get_positive("flux_per_line_Wb");
+  if (r.has("B_max_T")) o.B_max = r.get_positive("B_max_T");
+  o.flux_lines_on_saturation = r.get_bool("flux_lines_on_saturation", o.flux_lines_on_saturation);
+  r.finish();
+  return s;
+}
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 64 || h < 64 || w > 8192 || h > 8192)
+    throw InputError("", option, 0, fmt::format("'{}' is not WIDTHxHEIGHT in pixels, each 64..8192", text));
+  return {w, h};
+}
+
+mesh::Box parse_window_mm(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (item.find_first_not_of(" \t", used) != std::string::npos) v.clear(), v.resize(5);
+    } catch (const std::exception&) {
+      v.resize(5);
+      break;
+    }
+  }
+  if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2]))
+    throw InputError("", option, 0, fmt::format("'{}' is not r0,r1,z0,z1 in mm with r1 > r0 and z1 > z0", text));
+  return {v[0] * units::mm, v[1] * units::mm, v[2] * units::mm, v[3] * units::mm};
+}
+
+// Reference coordinates (xi, eta) of the local nodes v0 v1 v2 m01 m12 m20 (solver/shape.hpp).
+std::vector<double> nodal_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A,
+                                       const std::vector<render::RegionSaturation>& regions) {
+  static constexpr double ref[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
+  const std::size_t n = mesh.nodes.size();
+  const int per = mesh.order == 2 ? 6 : 3;
+  std::vector<char> iron_node(n, 0);
+  for (std::size_t t = 0; t < mesh.num_triangles(); ++t)
+    if (regions[static_cast<std::size_t>(mesh.tri_region[t])].is_iron)
+      for (int k = 0; k < per; ++k) iron_node[static_cast<std::size_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3])] = 1;
+  std::vector<Eigen::Vector2d> sum(n, Eigen::Vector2d::Zero());
+  std::vector<int> count(n, 0);
+  for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
+    const bool iron = regions[static_cast<std::size_t>(mesh.tri_region[t])].is_iron;
+    for (int k = 0; k < per; ++k) {
+      const auto id = static_cast<std::size_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3]);
+      if (iron_node[id] && !iron) continue;
+      sum[id] += solver::flux_density_at(mesh, A, solver::ElementPoint{t, ref[k][0], ref[k][1]});
+      ++count[id];
+    }
+  }
+  std::vector<double> B(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (count[i]) B[i] = (sum[i] / count[i]).norm();
+  return B;
+}
+
+nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c,
+                                            const SolveRun& run, const RenderSettings& settings) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const mesh::TriMesh& m = run.mesh;
+  const Eigen::VectorXd& A = run.solution.A;
+  std::vector<double> psi(m.nodes.size());
+  for (std::size_t i = 0; i < psi.size(); ++i) psi[i] = m.nodes[i].x() * A[static_cast<Eigen::Index>(i)];  // psi = r A_phi
+  const auto sat = render::saturation_regions(m, run.problem.materials);
+  const std::vector<double> B = nodal_flux_density(m, A, sat);
+
+  render::PlotOptions opt = settings.options;
+  const double current = run.problem.coils.empty() ? 0.0 : run.problem.coils.front().current;
+  opt.title = run.problem.coils.empty() ? fmt::format("{}: x = {:.1f} mm", c.name, run.x / units::mm)
+                                        : render::plot_title(c.name, run.x, current);
+  render::Renderer renderer;
+  const auto fd = renderer.flux_density(m, psi, B, opt);
+  const auto sa = renderer.saturation(m, psi, B, sat, opt);
+  std::optional<render::FluxDensityImage> mi;
+  if (settings.mirror_image) {
+    render::PlotOptions mo = opt;
+    mo.mirror = true;
+    if (mo.window) mo.window->r0 = std::min(mo.window->r0, -mo.window->r1);
+    mi = renderer.flux_density(m, psi, B, mo);
+  }
+  auto png = [&](const std::string& name, const render::Image& img) {
+    out.write(prefix + name, [&](std::ostream& s) { render::write_png(img, s); });
+  };
+  png("flux_density.png", fd.image);
+  png("saturation.png", sa.image);
+  if (mi) png("flux_density_mirror.png", mi->image);
+
+  const auto& w = fd.frame.window;
+  nlohmann::ordered_json j;
+  j["case"] = c.name;
+  j["x_mm"] = run.x / units::mm;
+  j["I_A"] = current;
+  j["width_px"] = opt.width;
+  j["height_px"] = opt.height;
+  j["window_mm"] = {w.r0 / units::mm, w.r1 / units::mm, w.z0 / units::mm, w.z1 / units::mm};
+  j["colorbar_max_T"] = fd.frame.cbar_hi;
+  j["B_max_in_view_T"] = fd.B_max_in_view;
+  j["flux_per_line_Wb"] = 2 * std::numbers::pi * fd.dpsi;
+  j["flux_lines"] = fd.psi_levels.size();
+  j["sub_triangles"] = fd.sub_triangles;
+  nlohmann::ordered_json sj;
+  sj["iron"] = sa.any_iron;
+  sj["max_B_T"] = sa.max_B;
+  sj["max_ratio"] = sa.max_ratio;
+  sj["max_r_mm"] = sa.max_at.x() / units::mm;
+  sj["max_z_mm"] = sa.max_at.y() / units::mm;
+  sj["max_region"] = sa.max_region >= 0 ? m.regions[static_cast<std::size_t>(sa.max_region)].name : "";
+  sj["knee_T"] = sa.max_region >= 0 ? sat[static_cast<std::size_t>(sa.max_region)].knee : 0.0;
+  sj["saturated"] = sa.saturated;
+  j["saturation"] = sj;
+  nlohmann::ordered_json files = {prefix + "flux_density.png", prefix + "saturation.png"};
+  if (mi) files.push_back(prefix + "flux_density_mirror.png");
+  j["files"] = files;
+  j["nodal_B"] = "mean of adjacent element fields at each node (iron side at iron interfaces)";
+  j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.write_text(prefix + "render.json", j.dump(2) + "\n");
+  return j;
+}
+
+}  // namespace vca::app

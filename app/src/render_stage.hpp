@@ -1,0 +1,46 @@
+#pragma once
+// Images of one solve (issue 5): flux_density.png, flux_density_mirror.png, saturation.png and
+// render.json, through vca_render. Used by `vca render` and by `vca run` (prefix "render/").
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <vca/common/output_dir.hpp>
+#include <vca/mesh/case_file.hpp>
+#include <vca/render/plot.hpp>
+
+#include "solve_report.hpp"
+
+namespace vca::app {
+
+/// What to draw: the [render] section of the case (docs/case-format.md), then CLI overrides.
+struct RenderSettings {
+  render::PlotOptions options;  ///< size, window [m], flux lines, colour-bar top
+  bool mirror_image = true;     ///< also write flux_density_mirror.png (the full r-z plane)
+};
+
+/// [render] of @p c (strict: unknown keys are InputError with file, key, line).
+RenderSettings read_render_settings(const mesh::Case& c);
+/// "1920x1080" -> (1920, 1080); InputError naming @p option otherwise.
+std::pair<int, int> parse_size(const std::string& text, const std::string& option);
+/// "r0,r1,z0,z1" in mm -> Box [m]; InputError naming @p option otherwise.
+mesh::Box parse_window_mm(const std::string& text, const std::string& option);
+
+/// Nodal |B| for the images [T], one value per mesh node: at each node the mean of the element
+/// fields B_h of its adjacent elements (evaluated at the node, solver::flux_density_at), over
+/// the adjacent iron elements only when there are any (B_t jumps across iron/air interfaces;
+/// the saturation map must see the iron side). Interim until the post-processor's nodal
+/// recovery is available (then pass that instead).
+std::vector<double> nodal_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A,
+                                       const std::vector<render::RegionSaturation>& regions);
+
+/// Render the solve @p run and write `<prefix>flux_density.png`, `<prefix>saturation.png`,
+/// `<prefix>flux_density_mirror.png` (if settings.mirror_image) and `<prefix>render.json`.
+/// Returns the JSON written.
+nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c,
+                                            const SolveRun& run, const RenderSettings& settings);
+
+}  // namespace vca::app
