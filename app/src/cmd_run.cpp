@@ -2,6 +2,8 @@
 // (README, "Main job"):
 //   mesh/      CGAL mesh at the case's coil position (mesh.vtu, mesh.json)
 //   solve/     nonlinear solve at that position (solution.vtu, solve.json)
+//   render/    images of that solution (flux_density.png, flux_density_mirror.png, saturation.png,
+//              render.json)
 //   optimize/  NSGA-II on the analytic model, if the case has a [design] section
 // and run.json, a summary of every stage. Nothing is written unless every stage succeeds.
 #include "commands.hpp"
@@ -21,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh_report.hpp"
+#include "render_stage.hpp"
 #include "solve_report.hpp"
 
 namespace vca::app {
@@ -39,6 +42,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   summary["case"] = c.name;
   summary["case_file"] = case_file;
   const double x = c.default_x();
+  const RenderSettings render_settings = read_render_settings(c);  // bad [render]: fail before solving
 
   // [1] + [2] mesh and nonlinear solve at the case's position.
   auto t0 = std::chrono::steady_clock::now();
@@ -64,6 +68,14 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                       {"B_max_iron_T", s.B_max_iron_T},
                       {"coils", solve_json.value("coils", nlohmann::ordered_json::array())},
                       {"wall_s", seconds_since(t0)}};
+
+  // [2b] images of that solution (issue 5).
+  t0 = std::chrono::steady_clock::now();
+  const auto rj = write_render_outputs(out, "render/", c, run, render_settings);
+  fmt::print("[render]   flux_density.png, {}saturation.png: iron max {:.3f} T = {:.2f} x knee{}\n",
+             render_settings.mirror_image ? "flux_density_mirror.png, " : "", rj["saturation"]["max_B_T"].get<double>(),
+             rj["saturation"]["max_ratio"].get<double>(), rj["saturation"]["saturated"].get<bool>() ? " (SATURATED)" : "");
+  summary["render"] = {{"files", rj["files"]}, {"saturation", rj["saturation"]}, {"wall_s", seconds_since(t0)}};
 
   // [3] the design study, if the case asks for one.
   if (c.root->contains("design")) {

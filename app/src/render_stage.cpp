@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <cstdint>
 #include <sstream>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -80,29 +82,31 @@ mesh::Box parse_window_mm(const std::string& text, const std::string& option) {
 }
 
 // Reference coordinates (xi, eta) of the local nodes v0 v1 v2 m01 m12 m20 (solver/shape.hpp).
-std::vector<double> nodal_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A,
-                                       const std::vector<render::RegionSaturation>& regions) {
+std::vector<double> element_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   static constexpr double ref[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
-  const std::size_t n = mesh.nodes.size();
   const int per = mesh.order == 2 ? 6 : 3;
-  std::vector<char> iron_node(n, 0);
-  for (std::size_t t = 0; t < mesh.num_triangles(); ++t)
-    if (regions[static_cast<std::size_t>(mesh.tri_region[t])].is_iron)
-      for (int k = 0; k < per; ++k) iron_node[static_cast<std::size_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3])] = 1;
-  std::vector<Eigen::Vector2d> sum(n, Eigen::Vector2d::Zero());
-  std::vector<int> count(n, 0);
-  for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
-    const bool iron = regions[static_cast<std::size_t>(mesh.tri_region[t])].is_iron;
+  const std::size_t nt = mesh.num_triangles();
+  // Slot per (node, region): the sum of B_h at the node over that region's elements.
+  std::unordered_map<std::uint64_t, std::size_t> slot;
+  slot.reserve(nt * static_cast<std::size_t>(per));
+  std::vector<Eigen::Vector2d> sum;
+  std::vector<int> count;
+  std::vector<std::size_t> of(nt * static_cast<std::size_t>(per));
+  for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < per; ++k) {
-      const auto id = static_cast<std::size_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3]);
-      if (iron_node[id] && !iron) continue;
-      sum[id] += solver::flux_density_at(mesh, A, solver::ElementPoint{t, ref[k][0], ref[k][1]});
-      ++count[id];
+      const auto id = static_cast<std::uint64_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3]);
+      const std::uint64_t key = (id << 20) | static_cast<std::uint64_t>(mesh.tri_region[t]);
+      const auto [it, added] = slot.emplace(key, sum.size());
+      if (added) {
+        sum.emplace_back(Eigen::Vector2d::Zero());
+        count.push_back(0);
+      }
+      sum[it->second] += solver::flux_density_at(mesh, A, solver::ElementPoint{t, ref[k][0], ref[k][1]});
+      ++count[it->second];
+      of[t * static_cast<std::size_t>(per) + static_cast<std::size_t>(k)] = it->second;
     }
-  }
-  std::vector<double> B(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (count[i]) B[i] = (sum[i] / count[i]).norm();
+  std::vector<double> B(of.size());
+  for (std::size_t i = 0; i < of.size(); ++i) B[i] = (sum[of[i]] / count[of[i]]).norm();
   return B;
 }
 
@@ -114,7 +118,8 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   std::vector<double> psi(m.nodes.size());
   for (std::size_t i = 0; i < psi.size(); ++i) psi[i] = m.nodes[i].x() * A[static_cast<Eigen::Index>(i)];  // psi = r A_phi
   const auto sat = render::saturation_regions(m, run.problem.materials);
-  const std::vector<double> B = nodal_flux_density(m, A, sat);
+  const std::vector<double> B_elem = element_flux_density(m, A);
+  const render::ElementField B{B_elem};
 
   render::PlotOptions opt = settings.options;
   const double current = run.problem.coils.empty() ? 0.0 : run.problem.coils.front().current;
@@ -163,7 +168,7 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   nlohmann::ordered_json files = {prefix + "flux_density.png", prefix + "saturation.png"};
   if (mi) files.push_back(prefix + "flux_density_mirror.png");
   j["files"] = files;
-  j["nodal_B"] = "mean of adjacent element fields at each node (iron side at iron interfaces)";
+  j["B_recovery"] = "per element node: mean of B_h at the node over the elements of the same region";
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.write_text(prefix + "render.json", j.dump(2) + "\n");
   return j;

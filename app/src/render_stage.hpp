@@ -29,13 +29,12 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
 /// "r0,r1,z0,z1" in mm -> Box [m]; InputError naming @p option otherwise.
 mesh::Box parse_window_mm(const std::string& text, const std::string& option);
 
-/// Nodal |B| for the images [T], one value per mesh node: at each node the mean of the element
-/// fields B_h of its adjacent elements (evaluated at the node, solver::flux_density_at), over
-/// the adjacent iron elements only when there are any (B_t jumps across iron/air interfaces;
-/// the saturation map must see the iron side). Interim until the post-processor's nodal
-/// recovery is available (then pass that instead).
-std::vector<double> nodal_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A,
-                                       const std::vector<render::RegionSaturation>& regions);
+/// |B| for the images [T] per element node (render::ElementField layout): at node k of element t
+/// the magnitude of the mean of B_h (solver::flux_density_at at that node) over the elements
+/// of t's region around the node. Continuous inside a region, discontinuous across regions (B_t
+/// jumps by mu_r at iron surfaces; averaging across would blur iron and air over one element).
+/// Interim until the post-processor's recovery is available (then pass that instead).
+std::vector<double> element_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 
 /// Render the solve @p run and write `<prefix>flux_density.png`, `<prefix>saturation.png`,
 /// `<prefix>flux_density_mirror.png` (if settings.mirror_image) and `<prefix>render.json`.

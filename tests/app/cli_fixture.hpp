@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +19,8 @@ struct RunResult {
 };
 
 inline RunResult run_vca(const std::string& args) {
-  const std::string log = ::testing::TempDir() + "/vca_cli_output.txt";
+  // One log per process: ctest runs tests in parallel (scripts/test-all), each in its own process.
+  const std::string log = ::testing::TempDir() + "/vca_cli_output_" + std::to_string(::getpid()) + ".txt";
   const std::string cmd = std::string(VCA_EXE) + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   RunResult r;

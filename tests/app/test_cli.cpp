@@ -58,7 +58,8 @@ TEST(Cli, MainJobWritesEveryStage) {
   const auto r = run_vca("run " + source("cases/paper_cvca.toml") + " -o " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"mesh/mesh.vtu", "mesh/mesh.json", "solve/solution.vtu", "solve/solve.json",
-                        "optimize/pareto.csv", "optimize/optimize.json", "optimize/pareto.png", "run.json"})
+                        "render/flux_density.png", "render/flux_density_mirror.png", "render/saturation.png",
+                        "render/render.json", "optimize/pareto.csv", "optimize/optimize.json", "optimize/pareto.png", "run.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   const auto j = read_json(dir / "run.json");
   EXPECT_EQ(j["case"], "paper_cvca");

@@ -269,6 +269,43 @@ TEST_F(RenderImages, AutomaticWindowFramesTheModel) {
   EXPECT_LE(w.z1, 30 * mm + 1e-12);
 }
 
+// |B| given per element node may jump across a region interface: with iron (r < 20 mm) at
+// 1.5 x the ramp and air at the ramp, pixels up to 2 px from the interface show each side's own
+// value, as they would not with a nodal field (which blends the jump over one element).
+TEST_F(RenderImages, ElementFieldKeepsTheJumpAtAnInterface) {
+  auto f = box_field(2, [](double, double) { return 1e-4; }, ramp);
+  f.mesh.regions.push_back({"iron", "steel", vca::mesh::RegionKind::Normal});
+  for (std::size_t t = 0; t < f.mesh.num_triangles(); ++t)
+    if (f.mesh.centroid(t).x() < 20 * mm) f.mesh.tri_region[t] = 1;
+  std::vector<double> elem(f.mesh.num_triangles() * 6);
+  for (std::size_t t = 0; t < f.mesh.num_triangles(); ++t) {
+    const auto id = f.mesh.tri6(t);
+    const double factor = f.mesh.tri_region[t] == 1 ? 1.5 : 1.0;
+    for (int k = 0; k < 6; ++k) elem[6 * t + k] = factor * ramp(f.mesh.nodes[id[k]].x(), f.mesh.nodes[id[k]].y());
+  }
+  PlotOptions o = small();
+  o.window = vca::mesh::Box{0, 40 * mm, 0, 30 * mm};
+  o.B_max = 3.0;
+  const auto img = renderer().flux_density(f.mesh, f.psi, ElementField{elem}, o);
+  const PlotFrame& fr = img.frame;
+  EXPECT_NEAR(img.B_max_in_view, 1.5 * ramp(20 * mm, 30 * mm), 1e-12);
+  const double xi = fr.x_of(20 * mm);
+  int checked = 0;
+  for (double z : {5 * mm, 15 * mm, 25 * mm}) {
+    const int j = static_cast<int>(fr.y_of(z));
+    for (int side : {-1, +1}) {
+      const int i = static_cast<int>(std::floor(xi + side * 3.0));  // 2.5..3.5 px off, clear of the outline
+      const double r = fr.r_of(i + 0.5), zc = fr.z_of(j + 0.5);
+      const Rgb8 want = viridis((side < 0 ? 1.5 : 1.0) * ramp(r, zc) / 3.0);
+      EXPECT_LE(channel_diff(img.image.at(i, j), want), 3) << "side " << side << " z = " << z / mm;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 6);
+  std::vector<double> bad(elem.begin(), elem.end() - 1);
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, ElementField{bad}, o), std::invalid_argument);
+}
+
 // The open-boundary shell carries the mapped field: it is neither drawn nor part of B_max.
 TEST_F(RenderImages, ShellIsNotDrawn) {
   auto f = box_field(2, [](double, double) { return 1e-4; }, ramp);

@@ -151,6 +151,30 @@ TEST_F(RenderSaturation, MaximumKneeRegionAndColours) {
   EXPECT_GT(dark, 50);
 }
 
+// The same map from |B| given per element node (here continuous, so the same answer).
+TEST_F(RenderSaturation, ElementFieldGivesTheSameMaximum) {
+  const Case c = make_case();
+  const auto& m = c.f.mesh;
+  std::vector<double> elem(m.num_triangles() * 6);
+  for (std::size_t t = 0; t < m.num_triangles(); ++t) {
+    const auto id = m.tri6(t);
+    for (int k = 0; k < 6; ++k) elem[6 * t + k] = c.f.B[static_cast<std::size_t>(id[k])];
+  }
+  PlotOptions o;
+  o.width = 640;
+  o.height = 480;
+  o.window = vca::mesh::Box{0, 40 * mm, 0, 30 * mm};
+  const auto a = renderer().saturation(m, c.f.psi, c.f.B, c.sat, o);
+  const auto b = renderer().saturation(m, c.f.psi, ElementField{elem}, c.sat, o);
+  EXPECT_DOUBLE_EQ(b.max_B, a.max_B);
+  EXPECT_DOUBLE_EQ(b.max_ratio, a.max_ratio);
+  EXPECT_EQ(b.max_at, a.max_at);
+  int differing = 0;
+  for (int y = 0; y < a.image.height; ++y)
+    for (int x = 0; x < a.image.width; ++x) differing += channel_diff(a.image.at(x, y), b.image.at(x, y)) > 2;
+  EXPECT_LT(differing, a.image.width * a.image.height / 1000);  // float barycentrics vs. shared points
+}
+
 TEST_F(RenderSaturation, BelowTheKneeNothingIsMarkedSaturated) {
   Case c = make_case();
   c.sat[0].knee = 2.5;  // max ratio 0.8

@@ -93,6 +93,34 @@ TEST(RenderTessellate, P2QuadraticExactAndConformingOnMixedLevels) {
   }
 }
 
+// The barycentrics recorded for element-wise fields map back to the sub-triangle vertices, and a
+// quadratic given per element node is evaluated exactly there (float barycentrics: 1e-7).
+TEST(RenderTessellate, BarycentricsOfSubTriangleVerticesForElementFields) {
+  const auto m = box_mesh(6, 5, 2);
+  const EdgeTable e = vca::render::build_edges(m);
+  std::mt19937 rng(7);
+  std::vector<int> level(m.num_triangles());
+  for (auto& l : level) l = 1 << std::uniform_int_distribution<int>(1, 3)(rng);
+  const std::vector<double> zero(m.nodes.size(), 0.0);
+  const Tessellation t = vca::render::tessellate(m, e, {zero}, level, true);
+  ASSERT_EQ(t.bary.size(), t.tri.size());
+  std::vector<double> elem(m.num_triangles() * 6);
+  for (std::size_t k = 0; k < m.num_triangles(); ++k) {
+    const auto id = m.tri6(k);
+    for (int j = 0; j < 6; ++j) elem[6 * k + j] = quad(m.nodes[id[j]]);
+  }
+  for (std::size_t s = 0; s < t.tri.size(); ++s) {
+    const auto tt = static_cast<std::size_t>(t.parent[s]);
+    const auto& v = m.tri[tt];
+    for (int k = 0; k < 3; ++k) {
+      const auto& b = t.bary[s][k];
+      const Point x = (1.0 - b[0] - b[1]) * m.nodes[v[0]] + b[0] * m.nodes[v[1]] + b[1] * m.nodes[v[2]];  // straight
+      ASSERT_NEAR((x - t.points[t.tri[s][k]]).norm(), 0.0, 1e-8);
+      ASSERT_NEAR(vca::render::element_value(elem, 2, tt, b[0], b[1]), quad(t.points[t.tri[s][k]]), 1e-6);
+    }
+  }
+}
+
 TEST(RenderTessellate, P1IsTheMeshItselfAtLevelOne) {
   const auto m = box_mesh(4, 3, 1);
   const EdgeTable e = vca::render::build_edges(m);

@@ -19,15 +19,15 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 }  // namespace
 
 FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
-                                   std::span<const double> B, const PlotOptions& opt) {
+                                   const BSource& B, const PlotOptions& opt) {
   PhaseTimer lap("flux_density");
   check_field(mesh, psi, "psi");
-  check_field(mesh, B, "B_mag");
   const EdgeTable edges = build_edges(mesh);
   lap("check+edges");
 
   // Colour-bar labels for the layout's width estimate: the range over the whole mesh.
-  const double B_all = *std::max_element(B.begin(), B.end());
+  const auto all = B.is_element() ? B.element : B.nodal;
+  const double B_all = *std::max_element(all.begin(), all.end());
   const double est_hi = opt.B_max.value_or(B_all > 0 ? B_all : 1.0);
   LayoutSpec spec;
   spec.width = opt.width;
@@ -51,7 +51,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
     const int n = mesh.order == 2 ? 6 : 3;
     for (int k = 0; k < n; ++k) {
       const int id = k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3];
-      out.B_max_in_view = std::max(out.B_max_in_view, B[id]);
+      out.B_max_in_view = std::max(out.B_max_in_view, B.node_value(mesh, t, k));
       psi_min = std::min(psi_min, psi[id]);
       psi_max = std::max(psi_max, psi[id]);
     }
@@ -69,7 +69,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   lap("layout+ranges");
   const std::vector<int> level = subdivision_levels(mesh, vis, f.px_per_m, opt.subdivision);
   for (int n : level) out.subdivision = std::max(out.subdivision, n);
-  const Tessellation tess = tessellate(mesh, edges, {psi, B}, level);
+  const Tessellation tess = tessellate(mesh, edges, B.tess_fields(psi), level, B.is_element());
   out.sub_triangles = tess.tri.size();
   lap("tessellate");
 
@@ -81,7 +81,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
         const auto i = static_cast<std::size_t>(tess.tri[s][k]);
         *p++ = static_cast<float>(f.x_of(tess.points[i].x()));
         *p++ = static_cast<float>(f.y_of(tess.points[i].y()));
-        *p++ = static_cast<float>(std::clamp((tess.values[1][i] - f.cbar_lo) * t_scale, 0.0, 1.0));
+        *p++ = static_cast<float>(std::clamp((B.at(mesh, tess, s, k) - f.cbar_lo) * t_scale, 0.0, 1.0));
       }
   };
 

@@ -33,6 +33,24 @@ void check_field(const mesh::TriMesh& mesh, std::span<const double> f, const cha
   if (mesh.num_triangles() == 0) throw std::invalid_argument("render: the mesh has no triangles");
 }
 
+BSource BSource::make(const mesh::TriMesh& mesh, std::span<const double> nodal, std::span<const double> element) {
+  BSource b;
+  b.npe = mesh.order == 2 ? 6 : 3;
+  if (!element.empty()) {
+    const std::size_t want = mesh.num_triangles() * static_cast<std::size_t>(b.npe);
+    if (element.size() != want)
+      throw std::invalid_argument(fmt::format("render: element-wise B_mag has {} values for {} triangles x {} nodes",
+                                              element.size(), mesh.num_triangles(), b.npe));
+    for (std::size_t i = 0; i < element.size(); ++i)
+      if (!std::isfinite(element[i])) throw std::invalid_argument(fmt::format("render: B_mag is not finite at entry {}", i));
+    b.element = element;
+  } else {
+    check_field(mesh, nodal, "B_mag");
+    b.nodal = nodal;
+  }
+  return b;
+}
+
 namespace {
 mesh::Box bbox_of(const mesh::TriMesh& mesh, const std::vector<char>* mask) {
   mesh::Box b{1e300, -1e300, 1e300, -1e300};

@@ -40,6 +40,32 @@ class PhaseTimer {
 /// Throws std::invalid_argument unless each field has one finite value per node.
 void check_field(const mesh::TriMesh& mesh, std::span<const double> f, const char* name);
 
+/// |B| as given: nodal (one value per node, in the tessellation as field 1) or element-wise
+/// (one value per element node, evaluated through Tessellation::bary).
+struct BSource {
+  std::span<const double> nodal, element;
+  int npe = 3;  ///< nodes per element
+  /// Checks sizes and finiteness (std::invalid_argument).
+  static BSource make(const mesh::TriMesh& mesh, std::span<const double> nodal, std::span<const double> element);
+  bool is_element() const { return !element.empty(); }
+  /// Value at local node k of triangle t.
+  double node_value(const mesh::TriMesh& mesh, std::size_t t, int k) const {
+    return is_element() ? element[t * static_cast<std::size_t>(npe) + static_cast<std::size_t>(k)]
+                        : nodal[static_cast<std::size_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3])];
+  }
+  /// Value at vertex k of sub-triangle s.
+  double at(const mesh::TriMesh& mesh, const Tessellation& tess, std::size_t s, int k) const {
+    if (!is_element()) return tess.values[1][static_cast<std::size_t>(tess.tri[s][k])];
+    const auto& b = tess.bary[s][k];
+    return element_value(element, mesh.order, static_cast<std::size_t>(tess.parent[s]), b[0], b[1]);
+  }
+  /// Fields for tessellate(): psi, and |B| when nodal.
+  std::vector<std::span<const double>> tess_fields(std::span<const double> psi) const {
+    if (is_element()) return {psi};
+    return {psi, nodal};
+  }
+};
+
 /// Bounding boxes of the mesh and of its Normal regions (the automatic window's focus) [m].
 mesh::Box mesh_box(const mesh::TriMesh& mesh);
 mesh::Box focus_box(const mesh::TriMesh& mesh);

@@ -10,9 +10,9 @@
 namespace vca::render::detail {
 
 FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
-                                   std::span<const double> B, const PlotOptions& opt);
+                                   const BSource& B, const PlotOptions& opt);
 SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
-                                std::span<const double> B, const std::vector<RegionSaturation>& regions,
+                                const BSource& B, const std::vector<RegionSaturation>& regions,
                                 const PlotOptions& opt);
 
 }  // namespace vca::render::detail

@@ -18,13 +18,24 @@ Renderer::~Renderer() = default;
 
 FluxDensityImage Renderer::flux_density(const mesh::TriMesh& mesh, std::span<const double> psi,
                                         std::span<const double> B_mag, const PlotOptions& options) {
-  return detail::draw_flux_density(impl_->res, mesh, psi, B_mag, options);
+  return detail::draw_flux_density(impl_->res, mesh, psi, detail::BSource::make(mesh, B_mag, {}), options);
+}
+
+FluxDensityImage Renderer::flux_density(const mesh::TriMesh& mesh, std::span<const double> psi, ElementField B_mag,
+                                        const PlotOptions& options) {
+  return detail::draw_flux_density(impl_->res, mesh, psi, detail::BSource::make(mesh, {}, B_mag.values), options);
 }
 
 SaturationImage Renderer::saturation(const mesh::TriMesh& mesh, std::span<const double> psi,
                                      std::span<const double> B_mag, const std::vector<RegionSaturation>& regions,
                                      const PlotOptions& options) {
-  return detail::draw_saturation(impl_->res, mesh, psi, B_mag, regions, options);
+  return detail::draw_saturation(impl_->res, mesh, psi, detail::BSource::make(mesh, B_mag, {}), regions, options);
+}
+
+SaturationImage Renderer::saturation(const mesh::TriMesh& mesh, std::span<const double> psi, ElementField B_mag,
+                                     const std::vector<RegionSaturation>& regions, const PlotOptions& options) {
+  return detail::draw_saturation(impl_->res, mesh, psi, detail::BSource::make(mesh, {}, B_mag.values), regions,
+                                 options);
 }
 
 FluxDensityImage render_flux_density(const mesh::TriMesh& mesh, std::span<const double> psi,

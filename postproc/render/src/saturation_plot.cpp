@@ -47,11 +47,10 @@ void push_xy(std::vector<float>& xy, const PlotFrame& f, const mesh::Point& p) {
 }  // namespace
 
 SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
-                                std::span<const double> B, const std::vector<RegionSaturation>& regions,
+                                const BSource& B, const std::vector<RegionSaturation>& regions,
                                 const PlotOptions& opt) {
   PhaseTimer lap("saturation");
   check_field(mesh, psi, "psi");
-  check_field(mesh, B, "B_mag");
   if (regions.size() != mesh.regions.size())
     throw std::invalid_argument(fmt::format("render: {} saturation entries for {} mesh regions", regions.size(),
                                             mesh.regions.size()));
@@ -63,17 +62,18 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   auto knee = [&](std::size_t t) { return regions[static_cast<std::size_t>(mesh.tri_region[t])].knee; };
 
   SaturationImage out;
-  // Maximum of the nodal |B| / B_knee over the nodes of iron triangles (ties: first node).
+  // Maximum of |B| / B_knee over the nodes of iron triangles (ties: first one met).
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     if (!iron(t)) continue;
     out.any_iron = true;
     const int n = mesh.order == 2 ? 6 : 3;
     for (int k = 0; k < n; ++k) {
       const int id = k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3];
-      const double ratio = B[id] / knee(t);
+      const double Bk = B.node_value(mesh, t, k);
+      const double ratio = Bk / knee(t);
       if (ratio > out.max_ratio || out.max_region < 0) {
         out.max_ratio = ratio;
-        out.max_B = B[id];
+        out.max_B = Bk;
         out.max_at = mesh.nodes[id];
         out.max_region = mesh.tri_region[t];
       }
@@ -99,7 +99,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
 
   const std::vector<char> vis = visible_triangles(mesh, f.window, opt.mirror);
   const std::vector<int> level = subdivision_levels(mesh, vis, f.px_per_m, opt.subdivision);
-  const Tessellation tess = tessellate(mesh, edges, {psi, B}, level);
+  const Tessellation tess = tessellate(mesh, edges, B.tess_fields(psi), level, B.is_element());
   lap("layout+tessellate");
 
   // Iron sub-triangles with their own ratio values (the knee can differ between regions, so
@@ -117,7 +117,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
       continue;
     }
     std::array<double, 3> ratio{};
-    for (int k = 0; k < 3; ++k) ratio[k] = tess.values[1][tr[k]] / knee(t);
+    for (int k = 0; k < 3; ++k) ratio[k] = B.at(mesh, tess, s, k) / knee(t);
     for (int k = 0; k < 3; ++k) {
       push_xy(iron_xyt, f, p[k]);
       iron_xyt.push_back(static_cast<float>(std::clamp(ratio[k], 0.0, 1.0)));

@@ -105,7 +105,8 @@ bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 }  // namespace
 
 Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
-                        const std::vector<std::span<const double>>& fields, const std::vector<int>& level) {
+                        const std::vector<std::span<const double>>& fields, const std::vector<int>& level,
+                        bool with_bary) {
   const std::size_t nt = mesh.num_triangles();
   if (level.size() != nt) throw std::invalid_argument("render: one subdivision level per triangle needed");
   for (const auto& f : fields)
@@ -164,6 +165,7 @@ Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
     for (auto& v : out.values) v.reserve(pts);
     out.tri.reserve(tris);
     out.parent.reserve(tris);
+    if (with_bary) out.bary.reserve(tris);
   }
   // Point of edge e at canonical step s in [0, le]: a corner at both ends.
   auto edge_point = [&](std::size_t e, int s) {
@@ -172,8 +174,10 @@ Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
     return edge_base[e] + s - 1;
   };
 
+  using Bary = std::array<float, 2>;  // (l1, l2) in the parent triangle
   std::vector<int> lattice;
   std::vector<int> poly;
+  std::vector<Bary> poly_b;
   for (std::size_t t = 0; t < nt; ++t) {
     const int n = level[t];
     if (!n) continue;
@@ -200,10 +204,12 @@ Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
         }
         lattice[idx(i, j)] = id;
       }
-    auto emit = [&](int a, int b, int c) {
+    auto emit = [&](int a, int b, int c, const Bary& ba, const Bary& bb, const Bary& bc) {
       out.tri.push_back({a, b, c});
       out.parent.push_back(static_cast<int>(t));
+      if (with_bary) out.bary.push_back({ba, bb, bc});
     };
+    auto lb = [n](int i, int j) { return Bary{static_cast<float>(i) / n, static_cast<float>(j) / n}; };
     for (int j = 0; j < n; ++j)
       for (int i = 0; i + j < n; ++i) {
         // "Up" sub-triangle (i,j) (i+1,j) (i,j+1); its sub-edges may lie on the triangle's
@@ -211,11 +217,13 @@ Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
         const std::array<std::array<int, 2>, 3> L = {{{i, j}, {i + 1, j}, {i, j + 1}}};
         const std::array<int, 3> on_edge = {j == 0 ? 0 : -1, i + j + 1 == n ? 1 : -1, i == 0 ? 2 : -1};
         poly.clear();
+        poly_b.clear();
         int refined = 0;
         for (int s = 0; s < 3; ++s) {
           const auto& P = L[s];
           const auto& Q = L[(s + 1) % 3];
           poly.push_back(lattice[idx(P[0], P[1])]);
+          poly_b.push_back(lb(P[0], P[1]));
           const int k = on_edge[s];
           if (k < 0) continue;
           const std::size_t e = static_cast<std::size_t>(edges.of_tri[t][k]);
@@ -224,12 +232,18 @@ Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
           auto q_of = [&](const std::array<int, 2>& R) { return k == 0 ? R[0] : k == 1 ? R[1] : n - R[1]; };
           const int sp = step_on(k, q_of(P)), sq = step_on(k, q_of(Q));
           const int dir = sq > sp ? 1 : -1;
-          for (int c = sp + dir; c != sq; c += dir) poly.push_back(edge_point(e, c));
+          const int le = edge_level[e];
+          for (int c = sp + dir; c != sq; c += dir) {
+            poly.push_back(edge_point(e, c));
+            // Parameter along local edge k from tv[k], then barycentrics on that edge.
+            const float u = static_cast<float>(tv[k] == edges.v[e][0] ? c : le - c) / static_cast<float>(le);
+            poly_b.push_back(k == 0 ? Bary{u, 0.0f} : k == 1 ? Bary{1.0f - u, u} : Bary{0.0f, 1.0f - u});
+          }
           ++refined;
         }
         const int a = lattice[idx(i, j)], b = lattice[idx(i + 1, j)], c = lattice[idx(i, j + 1)];
         if (refined == 0) {
-          emit(a, b, c);
+          emit(a, b, c, lb(i, j), lb(i + 1, j), lb(i, j + 1));
         } else if (refined == 1) {
           // Fan from the vertex opposite the refined sub-edge.
           std::size_t apex = 0;
@@ -237,18 +251,34 @@ Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
             if (on_edge[s] >= 0 && edge_level[static_cast<std::size_t>(edges.of_tri[t][on_edge[s]])] != n)
               apex = static_cast<std::size_t>(std::find(poly.begin(), poly.end(), lattice[idx(L[(s + 2) % 3][0], L[(s + 2) % 3][1])]) - poly.begin());
           const std::size_t m = poly.size();
-          for (std::size_t q = 1; q + 1 < m; ++q) emit(poly[apex], poly[(apex + q) % m], poly[(apex + q + 1) % m]);
+          for (std::size_t q = 1; q + 1 < m; ++q)
+            emit(poly[apex], poly[(apex + q) % m], poly[(apex + q + 1) % m], poly_b[apex], poly_b[(apex + q) % m],
+                 poly_b[(apex + q + 1) % m]);
         } else {
           // Fan from the sub-triangle's centroid (a point of its own).
-          ev.at_triangle(t, (3.0 * i + 1) / (3.0 * n), (3.0 * j + 1) / (3.0 * n), x, val);
+          const double c1 = (3.0 * i + 1) / (3.0 * n), c2 = (3.0 * j + 1) / (3.0 * n);
+          ev.at_triangle(t, c1, c2, x, val);
           const int centre = add_point(x);
-          for (std::size_t q = 0; q < poly.size(); ++q) emit(centre, poly[q], poly[(q + 1) % poly.size()]);
+          const Bary cb{static_cast<float>(c1), static_cast<float>(c2)};
+          for (std::size_t q = 0; q < poly.size(); ++q)
+            emit(centre, poly[q], poly[(q + 1) % poly.size()], cb, poly_b[q], poly_b[(q + 1) % poly.size()]);
         }
         // "Down" sub-triangle (i+1,j) (i+1,j+1) (i,j+1): interior, never on an edge.
-        if (i + j + 1 < n) emit(b, lattice[idx(i + 1, j + 1)], c);
+        if (i + j + 1 < n) emit(b, lattice[idx(i + 1, j + 1)], c, lb(i + 1, j), lb(i + 1, j + 1), lb(i, j + 1));
       }
   }
   return out;
+}
+
+double element_value(std::span<const double> values, int order, std::size_t t, float l1f, float l2f) {
+  const double l1 = l1f, l2 = l2f, l0 = 1.0 - l1 - l2;
+  if (order == 2) {
+    const double* v = values.data() + 6 * t;
+    return v[0] * l0 * (2 * l0 - 1) + v[1] * l1 * (2 * l1 - 1) + v[2] * l2 * (2 * l2 - 1) + v[3] * 4 * l0 * l1 +
+           v[4] * 4 * l1 * l2 + v[5] * 4 * l2 * l0;
+  }
+  const double* v = values.data() + 3 * t;
+  return v[0] * l0 + v[1] * l1 + v[2] * l2;
 }
 
 std::vector<std::vector<Segment>> contour_segments(const Tessellation& tess, int field,

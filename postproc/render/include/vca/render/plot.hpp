@@ -6,7 +6,8 @@
 // Input is the mesh and two nodal fields, one value per mesh node (vertices and mid-nodes):
 //   psi   = r A_phi [Wb/rad]: flux lines are its contours; the flux between two neighbouring
 //           lines is 2 pi dpsi [Wb] (T4.2)
-//   B_mag = |B| [T], a smooth (recovered) nodal field.
+//   B_mag = |B| [T], a smooth (recovered) nodal field, or an ElementField: values per element
+//           node, so that |B| may jump across region interfaces (iron/air: B_t jumps by mu_r).
 #include <array>
 #include <map>
 #include <memory>
@@ -21,6 +22,14 @@
 #include <vca/render/image.hpp>
 
 namespace vca::render {
+
+/// |B| [T] per element node, discontinuous across elements: value k of triangle t at index
+/// t * n + k, n = 3 (order 1) or 6 (order 2, local order v0 v1 v2 m01 m12 m20 of
+/// TriMesh::tri6). Interpolated with the element's shape functions (T4.1). Use it for a field
+/// recovered per region: a nodal field blurs the jump of |B| at iron surfaces over one element.
+struct ElementField {
+  std::span<const double> values;
+};
 
 /// What the saturation map needs to know about one mesh region.
 struct RegionSaturation {
@@ -91,8 +100,8 @@ struct SaturationImage {
   Image image;
   PlotFrame frame;            ///< colour bar in |B| / B_knee (above 1 = saturated)
   bool any_iron = false;      ///< some region is iron
-  double max_B = 0;           ///< max nodal |B| in iron [T] (at the node of max |B|/knee)
-  double max_ratio = 0;       ///< max nodal |B| / B_knee in iron [-]
+  double max_B = 0;           ///< |B| at the node of max |B| / knee over iron elements' nodes [T]
+  double max_ratio = 0;       ///< that max of |B| / B_knee [-]
   mesh::Point max_at{0, 0};   ///< where [m]
   int max_region = -1;        ///< region index of that node's iron triangle
   bool max_in_view = false;   ///< marker drawn (the max lies inside the window)
@@ -121,6 +130,8 @@ class Renderer {
   /// options.mirror = true flux_density_mirror.png.
   FluxDensityImage flux_density(const mesh::TriMesh& mesh, std::span<const double> psi,
                                 std::span<const double> B_mag, const PlotOptions& options);
+  FluxDensityImage flux_density(const mesh::TriMesh& mesh, std::span<const double> psi, ElementField B_mag,
+                                const PlotOptions& options);
 
   /// Iron regions coloured by |B| / B_knee (viridis on [0, 1]); above the knee red with black
   /// hatching and the knee contour drawn; other regions light grey; the maximum marked and
@@ -129,6 +140,8 @@ class Renderer {
                              std::span<const double> B_mag,
                              const std::vector<RegionSaturation>& regions,
                              const PlotOptions& options);
+  SaturationImage saturation(const mesh::TriMesh& mesh, std::span<const double> psi, ElementField B_mag,
+                             const std::vector<RegionSaturation>& regions, const PlotOptions& options);
 
  private:
   struct Impl;

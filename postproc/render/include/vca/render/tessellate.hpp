@@ -31,14 +31,23 @@ struct Tessellation {
   std::vector<std::vector<double>> values;  ///< values[f][i]: field f at point i
   std::vector<std::array<int, 3>> tri;      ///< sub-triangles, counter-clockwise
   std::vector<int> parent;                  ///< mesh triangle of each sub-triangle
+  /// Barycentric (l1, l2) of each sub-triangle vertex in its parent (only if requested): to
+  /// evaluate element-wise (discontinuous) fields on the sub-triangles.
+  std::vector<std::array<std::array<float, 2>, 3>> bary;
 };
 
 /// @param fields  nodal fields, each of size mesh.nodes.size()
 /// @param level   level per mesh triangle: a power of two >= 1, or 0 to skip the triangle.
 ///                Order-1 fields are linear per triangle, so level 1 is already exact for them.
+/// @param with_bary fill Tessellation::bary
 Tessellation tessellate(const mesh::TriMesh& mesh, const EdgeTable& edges,
                         const std::vector<std::span<const double>>& fields,
-                        const std::vector<int>& level);
+                        const std::vector<int>& level, bool with_bary = false);
+
+/// Element-wise field: value k of triangle t at index t * n + k, n = 3 (P1) or 6 (P2, local order
+/// v0 v1 v2 m01 m12 m20 of TriMesh::tri6), interpolated with the element's shape functions (T4.1)
+/// at barycentric (l1, l2). Discontinuous across elements (e.g. |B| recovered per region).
+double element_value(std::span<const double> values, int order, std::size_t t, float l1, float l2);
 
 /// A straight piece of a contour or outline [m].
 struct Segment {
