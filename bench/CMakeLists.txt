@@ -35,9 +35,10 @@ target_link_libraries(bench_dynamics PRIVATE vca::dynamics)
 vca_set_warnings(bench_dynamics)
 
 # Rendering (issue 5): plain timed driver (docs/performance.md "Rendering"); with --out it also
-# writes the example images of docs/images/. demo_field.cpp: analytic field until the solver lands.
+# writes the example images of docs/images/. demo_field.cpp: analytic field (default); --solve:
+# the case's solution as `vca render` draws it.
 find_package(Boost 1.74 REQUIRED)
 add_executable(bench_render bench_render.cpp demo_field.cpp)
-target_link_libraries(bench_render PRIVATE vca::render vca::mesh vca::common Boost::headers)
+target_link_libraries(bench_render PRIVATE vca_cli vca::render vca::mesh vca::common Boost::headers)
 target_compile_definitions(bench_render PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vca_set_warnings(bench_render)

@@ -4,7 +4,7 @@
 // use) and warm (context reused), plus the saturation map, the mirrored view and PNG encoding.
 // Also writes the images when given --out.
 //   bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] [--mesh-size MM]
-//                [--tensor H_MM] [--knee T]
+//                [--tensor H_MM] [--knee T] [--solve]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +23,8 @@
 #include <vca/render/plot.hpp>
 
 #include "demo_field.hpp"
+#include "render_stage.hpp"
+#include "solve_report.hpp"
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
   std::string out_dir, case_file = std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml";
   int W = 1920, H = 1080, repeat = 5;
   double h_mm = 0, x_mm = 20.0, knee = 0, mesh_mm = 0;
+  bool solve = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -63,10 +66,11 @@ int main(int argc, char** argv) {
     else if (a == "--case") case_file = next();
     else if (a == "--knee") knee = std::stod(next());
     else if (a == "--mesh-size") mesh_mm = std::stod(next());
+    else if (a == "--solve") solve = true;
     else if (a == "--x") x_mm = std::stod(next());
     else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
     else {
-      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] [--mesh-size MM] [--tensor H_MM] [--knee T]\n");
+      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] [--mesh-size MM] [--tensor H_MM] [--knee T] [--solve]\n");
       return 2;
     }
   }
@@ -89,11 +93,33 @@ int main(int argc, char** argv) {
     }
     d = vca::demo::cvca_demo_on(vca::mesh::generate_mesh(pb), *c.cvca, x_mm * mm, c.cvca->core_material, c.name);
   }
+  // --solve: the real solution of the case (vca_cli's run_solve) and its per-region recovered |B|
+  // as an ElementField, as `vca render` draws it.
+  std::vector<double> B_elem;
+  if (solve) {
+    const auto c = vca::mesh::load_case(case_file);
+    auto run = vca::app::run_solve(c, x_mm * mm);
+    d.mesh = run.mesh;
+    d.psi.assign(d.mesh.nodes.size(), 0.0);
+    for (std::size_t i = 0; i < d.psi.size(); ++i) d.psi[i] = d.mesh.nodes[i].x() * run.solution.A[static_cast<Eigen::Index>(i)];
+    B_elem = vca::app::element_flux_density(d.mesh, run.solution.A);
+    d.saturation = vca::render::saturation_regions(d.mesh, run.problem.materials);
+    d.title = vca::render::plot_title(c.name, x_mm * mm, run.problem.coils.front().current);
+  }
   if (knee > 0)
     for (auto& r : d.saturation) r.knee = knee;
   const double t_field = ms_since(t0);
-  std::printf("%s mesh: %zu P2 triangles, %zu nodes (meshing + field evaluation %.0f ms, not part of rendering)\n",
-              h_mm > 0 ? "tensor" : "CGAL", d.mesh.num_triangles(), d.mesh.nodes.size(), t_field);
+  std::printf("%s mesh: %zu P2 triangles, %zu nodes, %s (meshing + field %.0f ms, not part of rendering)\n",
+              h_mm > 0 ? "tensor" : "CGAL", d.mesh.num_triangles(), d.mesh.nodes.size(),
+              solve ? "solved field, |B| per element node" : "demo field", t_field);
+  // Both field forms through one call site.
+  const vca::render::ElementField Be{B_elem};
+  auto flux = [&](vca::render::Renderer& rr, const vca::render::PlotOptions& o) {
+    return solve ? rr.flux_density(d.mesh, d.psi, Be, o) : rr.flux_density(d.mesh, d.psi, d.B, o);
+  };
+  auto satur = [&](vca::render::Renderer& rr, const vca::render::PlotOptions& o) {
+    return solve ? rr.saturation(d.mesh, d.psi, Be, d.saturation, o) : rr.saturation(d.mesh, d.psi, d.B, d.saturation, o);
+  };
 
   vca::render::PlotOptions opt;
   opt.width = W;
@@ -106,7 +132,7 @@ int main(int argc, char** argv) {
   vca::render::Renderer renderer;
   const double t_ctx = ms_since(t0);
   t0 = Clock::now();
-  auto fd = renderer.flux_density(d.mesh, d.psi, d.B, opt);
+  auto fd = flux(renderer, opt);
   const double t_cold = ms_since(t0);
   std::printf("flux_density %dx%d cold: %.0f ms (+ %.0f ms context creation) = %.0f ms wall, %.0f ms CPU, %ld page faults;"
               " %zu sub-triangles (level <= %d), %zu flux lines\n",
@@ -121,13 +147,13 @@ int main(int argc, char** argv) {
   mopt.mirror = true;
   for (int k = 0; k < repeat; ++k) {
     t0 = Clock::now();
-    fd = renderer.flux_density(d.mesh, d.psi, d.B, opt);
+    fd = flux(renderer, opt);
     warm.push_back(ms_since(t0));
     t0 = Clock::now();
-    si = renderer.saturation(d.mesh, d.psi, d.B, d.saturation, opt);
+    si = satur(renderer, opt);
     sat.push_back(ms_since(t0));
     t0 = Clock::now();
-    mi = renderer.flux_density(d.mesh, d.psi, d.B, mopt);
+    mi = flux(renderer, mopt);
     mir.push_back(ms_since(t0));
     t0 = Clock::now();
     const auto tmp = std::filesystem::temp_directory_path() / "vca_bench_render.png";
