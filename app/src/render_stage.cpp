@@ -5,6 +5,7 @@
 #include <numbers>
 #include <cstdint>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -86,7 +87,9 @@ std::vector<double> element_flux_density(const mesh::TriMesh& mesh, const Eigen:
   static constexpr double ref[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
   const int per = mesh.order == 2 ? 6 : 3;
   const std::size_t nt = mesh.num_triangles();
-  // Slot per (node, region): the sum of B_h at the node over that region's elements.
+  // Slot per (node, region): the sum of B_h at the node over that region's elements. Key: node
+  // id above 20 bits of region index.
+  if (mesh.regions.size() >= (std::size_t{1} << 20)) throw std::invalid_argument("render: too many regions");
   std::unordered_map<std::uint64_t, std::size_t> slot;
   slot.reserve(nt * static_cast<std::size_t>(per));
   std::vector<Eigen::Vector2d> sum;
