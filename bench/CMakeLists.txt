@@ -2,6 +2,7 @@
 #   ./build/bench/bench_mesh
 #   ./build/bench/bench_optimize [quick]
 #   ./build/bench/bench_dynamics [table.csv]   (plain timed driver)
+#   ./build/bench/bench_render [--out DIR] [--size WxH]
 find_package(benchmark REQUIRED)
 
 function(vca_add_bench name)
@@ -32,6 +33,15 @@ vca_add_bench(bench_optimize SOURCES bench_optimize.cpp DEPS vca::design Pagmo::
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE vca::dynamics)
 vca_set_warnings(bench_dynamics)
+
+# Rendering (issue 5): plain timed driver (docs/performance.md "Rendering"); with --out it also
+# writes the example images of docs/images/. demo_field.cpp: analytic field (default); --solve:
+# the case's solution as `vca render` draws it.
+find_package(Boost 1.74 REQUIRED)
+add_executable(bench_render bench_render.cpp demo_field.cpp)
+target_link_libraries(bench_render PRIVATE vca_cli vca::render vca::mesh vca::common Boost::headers)
+target_compile_definitions(bench_render PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vca_set_warnings(bench_render)
 
 # Post-processing and the sweep (issue 4): the timed 131-position sweep of the paper case, and
 # the mesh refinement study of every post-processed quantity.

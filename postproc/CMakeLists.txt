@@ -5,5 +5,6 @@ vca_add_module(postproc
           src/nodal_field.cpp src/sweep.cpp src/sweep_report.cpp
   PUBLIC_DEPS vca::solver nlohmann_json::nlohmann_json)
 
-# The OSMesa renderer (vca_render, issue 5) lives in render/ and is added here by its branch:
-# add_subdirectory(render)
+# vca_render (issue 5): off-screen PNG images of the field; OSMesa, stb and libpng stay private to
+# it. Self-contained in postproc/render/.
+add_subdirectory(render)

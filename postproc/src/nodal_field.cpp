@@ -6,6 +6,8 @@
 #include <vca/solver/shape.hpp>
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace vca::postproc {
 
@@ -51,6 +53,36 @@ NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
     if (wsum[n] > 0) out.B[n] = sum[n] / wsum[n];
     out.B_abs[n] = out.B[n].norm();
+  }
+  return out;
+}
+
+// (T3.14) per region: the node's weighted sum is kept per (region, node) pair.
+std::vector<Eigen::Vector2d> region_recovered_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
+  const int nb = mesh.order == 2 ? 6 : 3;
+  const std::vector<Eigen::Vector2d> eB = element_node_B(mesh, A);
+  std::map<std::pair<int, int>, std::pair<Eigen::Vector2d, double>> acc;  // (region, node) -> sum, weight
+  int nodes[solver::max_nodes] = {};
+  std::vector<double> V(mesh.num_triangles());
+  for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
+    solver::element_nodes(mesh, t, nodes);
+    const auto& tv = mesh.tri[t];
+    const double rbar = (mesh.nodes[static_cast<std::size_t>(tv[0])].x() + mesh.nodes[static_cast<std::size_t>(tv[1])].x() +
+                         mesh.nodes[static_cast<std::size_t>(tv[2])].x()) / 3;
+    V[t] = 2 * constants::pi * std::abs(mesh.area(t)) * rbar;
+    for (int k = 0; k < nb; ++k) {
+      auto& a = acc.try_emplace({mesh.tri_region[t], nodes[k]}, Eigen::Vector2d(0, 0), 0.0).first->second;
+      a.first += V[t] * eB[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)];
+      a.second += V[t];
+    }
+  }
+  std::vector<Eigen::Vector2d> out(eB.size());
+  for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
+    solver::element_nodes(mesh, t, nodes);
+    for (int k = 0; k < nb; ++k) {
+      const auto& a = acc.at({mesh.tri_region[t], nodes[k]});
+      out[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)] = a.first / a.second;
+    }
   }
   return out;
 }

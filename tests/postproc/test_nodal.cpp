@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include <vca/postproc/nodal_field.hpp>
 
@@ -42,6 +43,9 @@ TEST(NodalField, RecoveryIsExactForFieldsOfTheSpace) {
   EXPECT_LT(err, 1e-9);
   const auto eB = element_node_B(m, A);
   ASSERT_EQ(eB.size(), 6 * m.num_triangles());
+  const auto rB = region_recovered_B(m, A);
+  ASSERT_EQ(rB.size(), eB.size());
+  for (std::size_t i = 0; i < rB.size(); ++i) EXPECT_LT((rB[i] - eB[i]).norm(), 1e-9);
   const auto psi = flux_function(m, A);
   for (std::size_t n = 0; n < m.nodes.size(); ++n) EXPECT_DOUBLE_EQ(psi[n], m.nodes[n].x() * A[static_cast<Eigen::Index>(n)]);
 }
@@ -65,4 +69,31 @@ TEST(NodalField, RecoveryAveragesAJumpWithVolumeWeights) {
         w += V;
       }
   EXPECT_LT((nb.B[4] - sum / w).norm(), 1e-12 * (sum / w).norm());
+}
+
+TEST(NodalField, RegionRecoveryIsContinuousInsideAndJumpsAcrossRegions) {
+  // Two regions (r < 15 mm and r > 15 mm) on a P1 mesh, a P1 field with kinks everywhere: at a
+  // node on the interface each side gets the mean of its own elements only; inside a region all
+  // elements around a node get the same value.
+  mesh::TriMesh m = mesh::structured_rectangle({0.01, 0.02, 0, 0.01}, 4, 4);
+  m.regions.push_back({"right", "air", mesh::RegionKind::Normal});
+  for (std::size_t t = 0; t < m.num_triangles(); ++t) m.tri_region[t] = m.centroid(t).x() > 0.015 ? 1 : 0;
+  Eigen::VectorXd A(static_cast<Eigen::Index>(m.nodes.size()));
+  for (std::size_t n = 0; n < m.nodes.size(); ++n)
+    A[static_cast<Eigen::Index>(n)] = 1e-3 * std::sin(300.0 * m.nodes[n].x()) * std::cos(200.0 * m.nodes[n].y());
+  const auto rB = region_recovered_B(m, A);
+  std::map<std::pair<int, int>, Eigen::Vector2d> seen;
+  bool jump = false;
+  for (std::size_t t = 0; t < m.num_triangles(); ++t)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto key = std::make_pair(m.tri_region[t], m.tri[t][k]);
+      const auto it = seen.find(key);
+      if (it == seen.end()) seen.emplace(key, rB[t * 3 + k]);
+      else EXPECT_LT((it->second - rB[t * 3 + k]).norm(), 1e-15);
+    }
+  for (const auto& [key, b] : seen) {
+    const auto other = seen.find({1 - key.first, key.second});
+    if (other != seen.end() && (other->second - b).norm() > 1e-6) jump = true;
+  }
+  EXPECT_TRUE(jump);
 }

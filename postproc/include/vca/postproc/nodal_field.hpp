@@ -27,6 +27,12 @@ NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 /// local order v0 v1 v2 m01 m12 m20 [T]. Discontinuous across elements.
 std::vector<Eigen::Vector2d> element_node_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 
+/// Region-wise recovery (T3.14) per element node, in element_node_B's layout (t * nb + k): at
+/// node k of element t the volume-weighted mean of B_h at that node over the elements of t's
+/// region sharing it. Continuous inside each region, discontinuous across regions (B_t jumps by
+/// mu_r at iron surfaces): what the renderer colours.
+std::vector<Eigen::Vector2d> region_recovered_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
+
 /// psi = r A_phi at every node [Wb/rad] (T3.14).
 std::vector<double> flux_function(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
 
