@@ -42,3 +42,14 @@ add_executable(bench_render bench_render.cpp demo_field.cpp)
 target_link_libraries(bench_render PRIVATE vca_cli vca::render vca::mesh vca::common Boost::headers)
 target_compile_definitions(bench_render PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vca_set_warnings(bench_render)
+
+# Post-processing and the sweep (issue 4): the timed 131-position sweep of the paper case, and
+# the mesh refinement study of every post-processed quantity.
+#   ./build/bench/bench_sweep [repeats]
+#   ./build/bench/sweep_study band|conforming "x_mm,..." SCALE [stress_band_mm]
+foreach(b bench_sweep sweep_study)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE vca::postproc)
+  target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  vca_set_warnings(${b})
+endforeach()

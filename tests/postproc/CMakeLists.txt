@@ -1,4 +1,11 @@
-# tests for postproc (added by the issue that builds it)
+# Post-processing tests (issue 4): label unit (fast, also run under ASan+UBSan) unless stated.
+vca_add_gtest(test_postproc
+  SOURCES test_force.cpp test_inductance.cpp test_saturation.cpp test_nodal.cpp test_sweep.cpp
+  DEPS vca::postproc)
+vca_add_gtest(test_postproc_slow
+  SOURCES test_convergence.cpp
+  DEPS vca::postproc
+  LABEL slow)
 
 # Rendering (issue 5): vca_render. demo_field.cpp (bench/) is the analytic demo field, checked
 # here too because the example images in docs/ are made from it.
