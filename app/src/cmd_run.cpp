@@ -4,6 +4,9 @@
 //   solve/     nonlinear solve at that position (solution.vtu, solve.json)
 //   render/    images of that solution (flux_density.png, flux_density_mirror.png, saturation.png,
 //              render.json)
+//   sweep/     K(x)/L(x) sweep over the stroke (table.csv, sweep.json)
+//   simulate/  time-domain model driven by sweep/table.csv, if the case has [dynamics]
+//              (sim.csv, sim.json, position/control_effort/current/temperature.png)
 //   optimize/  NSGA-II on the analytic model, if the case has a [design] section
 // and run.json, a summary of every stage. Nothing is written unless every stage succeeds.
 #include "commands.hpp"
@@ -15,6 +18,11 @@
 #include <vca/common/units.hpp>
 #include <vca/design/optimize.hpp>
 #include <vca/design/settings.hpp>
+#include <vca/dynamics/params.hpp>
+#include <vca/dynamics/report.hpp>
+#include <vca/dynamics/simulate.hpp>
+#include <vca/dynamics/tables.hpp>
+#include <vca/postproc/sweep.hpp>
 #include <vca/mesh/case_file.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/mesh/vtu.hpp>
@@ -42,7 +50,16 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   summary["case"] = c.name;
   summary["case_file"] = case_file;
   const double x = c.default_x();
-  const RenderSettings render_settings = read_render_settings(c);  // bad [render]: fail before solving
+  // Every section is read before any work, so that a bad key fails at once (exit 2).
+  const RenderSettings render_settings = read_render_settings(c);
+  const postproc::PostprocOptions post = postproc::parse_postproc_options(c);
+  const bool with_design = c.root->contains("design");
+  const std::optional<design::DesignSettings> design_settings =
+      with_design ? std::optional(design::read_design_settings(c)) : std::nullopt;
+  const bool with_dynamics = c.root->contains("dynamics");
+  const std::optional<dynamics::DynamicsParams> dyn_params =
+      with_dynamics ? std::optional(dynamics::parse_dynamics(*c.root, c.file, c.cvca ? &*c.cvca : nullptr))
+                    : std::nullopt;
 
   // [1] + [2] mesh and nonlinear solve at the case's position.
   auto t0 = std::chrono::steady_clock::now();
@@ -77,10 +94,53 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
              rj["saturation"]["max_ratio"].get<double>(), rj["saturation"]["saturated"].get<bool>() ? " (SATURATED)" : "");
   summary["render"] = {{"files", rj["files"]}, {"saturation", rj["saturation"]}, {"wall_s", seconds_since(t0)}};
 
-  // [3] the design study, if the case asks for one.
-  if (c.root->contains("design")) {
+  // [3] the K(x)/L(x) sweep over the stroke (issue 4).
+  t0 = std::chrono::steady_clock::now();
+  postproc::SweepOptions so;
+  so.post = post;
+  const postproc::SweepResult sweep = postproc::run_sweep(c, so);
+  postproc::write_sweep_outputs(out, "sweep/", sweep);
+  const auto sweep_json = postproc::sweep_report(sweep);
+  {
+    double Kmin = 1e300, Kmax = -1e300, Lmin = 1e300, Lmax = -1e300;
+    for (const auto& row : sweep.rows) {
+      Kmin = std::min(Kmin, row.K), Kmax = std::max(Kmax, row.K);
+      Lmin = std::min(Lmin, row.L_inc), Lmax = std::max(Lmax, row.L_inc);
+    }
+    fmt::print("[sweep]    {} positions x {} currents: K {:.3f}..{:.3f} N/A, L_inc {:.3f}..{:.3f} mH, "
+               "magnet demagnetisation check {}\n",
+               sweep.x.size(), sweep.currents.size(), Kmin, Kmax, Lmin / units::mH, Lmax / units::mH,
+               sweep_json["summary"].value("demag_ok", true) ? "passed" : "FAILED");
+    summary["sweep"] = {{"positions", sweep.x.size()},
+                        {"currents", sweep.currents.size()},
+                        {"dofs", sweep.dofs},
+                        {"K_min_N_per_A", Kmin},
+                        {"K_max_N_per_A", Kmax},
+                        {"L_inc_min_mH", Lmin / units::mH},
+                        {"L_inc_max_mH", Lmax / units::mH},
+                        {"summary", sweep_json["summary"]},
+                        {"wall_s", seconds_since(t0)}};
+  }
+
+  // [4] the time-domain model driven by the sweep's table (one current: the first).
+  if (dyn_params) {
     t0 = std::chrono::steady_clock::now();
-    const design::DesignSettings ds = design::read_design_settings(c);
+    const std::string table = sweep.currents.size() > 1 ? "sweep/table_I1.csv" : "sweep/table.csv";
+    const dynamics::ActuatorTables tables = dynamics::read_tables(out.staged(table), dyn_params->L_kind);
+    const dynamics::SimResult sim = dynamics::simulate(*dyn_params, tables);
+    dynamics::write_simulation(out, *dyn_params, tables, sim, "simulate/");
+    const auto sim_json = nlohmann::ordered_json::parse(dynamics::summary_json(*dyn_params, tables, sim));
+    fmt::print("[simulate] {:.3g} s from {}: final x = {:.2f} mm, overshoot {:.1f} %, peak I = {:.2f} A, T = {:.1f} C\n",
+               dyn_params->sim.duration, table, sim_json.value("final_position_mm", 0.0),
+               sim_json.value("overshoot_pct", 0.0), sim_json.value("peak_current_A", 0.0),
+               sim_json.value("final_temperature_C", 0.0));
+    summary["simulate"] = {{"table", table}, {"sim", sim_json}, {"wall_s", seconds_since(t0)}};
+  }
+
+  // [5] the design study, if the case asks for one.
+  if (design_settings) {
+    t0 = std::chrono::steady_clock::now();
+    const design::DesignSettings& ds = *design_settings;
     Progress bar("optimize", ds.nsga.max_generations);
     const auto res = design::run_optimize(ds, [&](std::size_t, double) {
       bar.tick();

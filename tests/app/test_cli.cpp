@@ -59,7 +59,10 @@ TEST(Cli, MainJobWritesEveryStage) {
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"mesh/mesh.vtu", "mesh/mesh.json", "solve/solution.vtu", "solve/solve.json",
                         "render/flux_density.png", "render/flux_density_mirror.png", "render/saturation.png",
-                        "render/render.json", "optimize/pareto.csv", "optimize/optimize.json", "optimize/pareto.png", "run.json"})
+                        "render/render.json", "sweep/table.csv", "sweep/sweep.json", "simulate/sim.csv",
+                        "simulate/sim.json", "simulate/position.png", "simulate/control_effort.png",
+                        "simulate/current.png", "simulate/temperature.png", "optimize/pareto.csv",
+                        "optimize/optimize.json", "optimize/pareto.png", "run.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   const auto j = read_json(dir / "run.json");
   EXPECT_EQ(j["case"], "paper_cvca");
@@ -67,4 +70,16 @@ TEST(Cli, MainJobWritesEveryStage) {
   const auto s = read_json(dir / "solve/solve.json");
   EXPECT_EQ(j["solve"]["dofs"], s["dofs"]);
   EXPECT_DOUBLE_EQ(j["solve"]["coenergy_J"].get<double>(), s["coenergy_J"].get<double>());
+  // The sweep covers the stroke in 0.5 mm steps, and its x = 0 row is the solve stage's position:
+  // the same force within the band-mesh discretisation difference (0.5 %, docs/validation.md).
+  EXPECT_EQ(j["sweep"]["positions"], 131);
+  const auto sim = read_json(dir / "simulate/sim.json");
+  EXPECT_DOUBLE_EQ(j["simulate"]["sim"]["final_position_mm"].get<double>(), sim["final_position_mm"].get<double>());
+  std::ifstream table(dir / "sweep/table.csv");
+  std::string header, row0;
+  std::getline(table, header);
+  std::getline(table, row0);
+  const double F0 = std::stod(row0.substr(row0.find(',', row0.find(',') + 1) + 1));
+  const double F_solve = s["coils"][0]["F_lorentz_N"].get<double>();
+  EXPECT_NEAR(F0, F_solve, 5e-3 * std::abs(F_solve));
 }
