@@ -2,6 +2,7 @@
 add_subdirectory(common)
 add_subdirectory(mesh)
 add_subdirectory(solver)
+add_subdirectory(raster)
 add_subdirectory(postproc)
 add_subdirectory(design)
 add_subdirectory(dynamics)
