@@ -38,7 +38,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   spec.window = opt.window;
   {
     const TickSet t = nice_ticks(0, est_hi, 6);
-    for (double v : t.values) spec.cbar_labels.push_back(format_fixed(v, t.decimals));
+    for (double v : t.values) spec.cbar_labels.push_back(tick_label(v, t));
   }
   Layout L = compute_layout(spec, res.regular);
   PlotFrame& f = L.frame;
@@ -113,7 +113,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
     lap("gl finish+read");
   }
   draw_axes_text(out.image, L, res.regular);
-  draw_colorbar_text(out.image, L, f.cbar_ticks, cticks.decimals, "|B| [T]", res.regular);
+  draw_colorbar_text(out.image, L, cticks, "|B| [T]", res.regular);
   std::string sub = "Flux density |B| [T]";
   if (out.dpsi > 0) sub += fmt::format(" and flux lines, {} between neighbouring lines", format_flux(kTwoPi * out.dpsi));
   draw_titles(out.image, L, opt.title, sub, res);

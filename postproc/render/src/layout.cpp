@@ -10,47 +10,6 @@
 
 namespace vca::render::detail {
 
-// Step: the smallest 1-2-5 multiple of a power of ten >= (hi - lo) / target, then smaller
-// ones until at least two ticks fall inside [lo, hi].
-TickSet nice_ticks(double lo, double hi, int target) {
-  TickSet t;
-  if (!(hi > lo) || target < 1) return t;
-  const double raw = (hi - lo) / target;
-  double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  std::vector<double> steps;
-  for (int e = 1; e >= -2; --e)
-    for (double m : {10.0, 5.0, 2.0, 1.0}) steps.push_back(m * mag * std::pow(10.0, e));
-  std::size_t i = 0;
-  while (i + 1 < steps.size() && steps[i + 1] >= raw * (1 - 1e-9)) ++i;
-  for (; i < steps.size(); ++i) {
-    const double step = steps[i];
-    const double eps = 1e-9 * step;
-    t.values.clear();
-    for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1) t.values.push_back(k * step);
-    t.step = step;
-    t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-    if (t.values.size() >= 2) break;
-  }
-  return t;
-}
-
-double nearest_125(double x) {
-  const double e = std::floor(std::log10(x));
-  const double mag = std::pow(10.0, e);
-  double best = mag, best_d = 1e300;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    const double d = std::abs(std::log(x / (m * mag)));
-    if (d < best_d) best = m * mag, best_d = d;
-  }
-  return best;
-}
-
-std::string format_fixed(double v, int decimals) {
-  std::string s = fmt::format("{:.{}f}", v, decimals);
-  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
-  return s;
-}
-
 std::string format_flux(double wb) {
   struct P {
     double f;
@@ -144,7 +103,7 @@ Layout compute_layout(const LayoutSpec& spec, const Font& font) {
     L.r_ticks = nice_ticks(window.r0 / units::mm, window.r1 / units::mm, std::max(3, static_cast<int>(pw / (4.5 * s))));
     L.z_ticks = nice_ticks(window.z0 / units::mm, window.z1 / units::mm, std::max(2, static_cast<int>(ph / (3.5 * s))));
     z_label_w = 0;
-    for (double v : L.z_ticks.values) z_label_w = std::max(z_label_w, font.width(format_fixed(v, L.z_ticks.decimals), L.tick_px));
+    for (double v : L.z_ticks.values) z_label_w = std::max(z_label_w, font.width(tick_label(v, L.z_ticks), L.tick_px));
   }
   PlotFrame& f = L.frame;
   f.r_ticks.clear();

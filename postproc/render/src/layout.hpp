@@ -1,28 +1,23 @@
 #pragma once
-// Placement of the plot, axes, colour bar and titles in the image; tick values and labels.
+// Placement of the plot, axes, colour bar and titles in the image (ticks: vca::raster).
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <vca/mesh/geometry.hpp>
+#include <vca/raster/font.hpp>
+#include <vca/raster/ticks.hpp>
 #include <vca/render/plot.hpp>
-
-#include "font.hpp"
 
 namespace vca::render::detail {
 
-struct TickSet {
-  std::vector<double> values;
-  double step = 0;
-  int decimals = 0;  ///< digits after the point the labels need
-};
+using raster::Align;
+using raster::Font;
+using raster::nearest_125;
+using raster::nice_ticks;
+using raster::tick_label;
+using raster::TickSet;
 
-/// Ticks at multiples of a 1-2-5 step inside [lo, hi], about @p target of them.
-TickSet nice_ticks(double lo, double hi, int target);
-/// The 1-2-5 multiple of a power of ten nearest to @p x > 0 (in log scale).
-double nearest_125(double x);
-/// Fixed-point text without "-0".
-std::string format_fixed(double v, int decimals);
 /// A flux [Wb] with an SI prefix, e.g. "20 µWb".
 std::string format_flux(double wb);
 

@@ -199,11 +199,11 @@ void draw_axes_text(Image& img, const Layout& L, const Font& font) {
   const PlotFrame& f = L.frame;
   const double y_lab = f.y1 + L.tick_len + 0.3 * L.s + font.ascent(L.tick_px);
   for (std::size_t i = 0; i < L.r_ticks.values.size(); ++i)
-    font.draw(img, f.x_of(f.r_ticks[i]), y_lab, format_fixed(L.r_ticks.values[i], L.r_ticks.decimals), L.tick_px, kText, Align::Center);
+    font.draw(img, f.x_of(f.r_ticks[i]), y_lab, tick_label(L.r_ticks.values[i], L.r_ticks), L.tick_px, kText, Align::Center);
   const double mid_y = 0.35 * font.ascent(L.tick_px);
   double widest = 0;
   for (std::size_t i = 0; i < L.z_ticks.values.size(); ++i) {
-    const std::string s = format_fixed(L.z_ticks.values[i], L.z_ticks.decimals);
+    const std::string s = tick_label(L.z_ticks.values[i], L.z_ticks);
     widest = std::max(widest, font.width(s, L.tick_px));
     font.draw(img, f.x0 - L.tick_len - 0.3 * L.s, f.y_of(f.z_ticks[i]) + mid_y, s, L.tick_px, kText, Align::Right);
   }
@@ -213,14 +213,14 @@ void draw_axes_text(Image& img, const Layout& L, const Font& font) {
                "z [mm]", L.label_px, kText, Align::Center);
 }
 
-void draw_colorbar_text(Image& img, const Layout& L, const std::vector<double>& ticks, int decimals,
-                        const std::string& label, const Font& font) {
+void draw_colorbar_text(Image& img, const Layout& L, const TickSet& ticks, const std::string& label,
+                        const Font& font) {
   const PlotFrame& f = L.frame;
   const double x = f.cbar_x1 + L.tick_len + 0.3 * L.s;
   const double mid_y = 0.35 * font.ascent(L.tick_px);
   double widest = 0;
-  for (double v : ticks) {
-    const std::string s = format_fixed(v, decimals);
+  for (double v : ticks.values) {
+    const std::string s = tick_label(v, ticks);
     widest = std::max(widest, font.width(s, L.tick_px));
     font.draw(img, x, f.cbar_y_of(v) + mid_y, s, L.tick_px, kText);
   }

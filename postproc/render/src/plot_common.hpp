@@ -10,7 +10,6 @@
 #include <vca/render/tessellate.hpp>
 
 #include "canvas.hpp"
-#include "font.hpp"
 #include "layout.hpp"
 
 namespace vca::render::detail {
@@ -18,8 +17,8 @@ namespace vca::render::detail {
 /// What a Renderer owns across calls.
 struct Resources {
   GlContext gl;
-  Font regular{VCA_FONT_REGULAR};
-  Font bold{VCA_FONT_BOLD};
+  Font regular{raster::kDejaVuSans};
+  Font bold{raster::kDejaVuSansBold};
 };
 
 inline constexpr Rgb8 kText{25, 25, 25};
@@ -95,8 +94,8 @@ void draw_axes_gl(Canvas& c, const Layout& L);
 void draw_colorbar_gl(Canvas& c, const Layout& L, const std::vector<double>& ticks);
 /// Their text: tick labels, "r [mm]", "z [mm]", the colour bar's tick labels and its label.
 void draw_axes_text(Image& img, const Layout& L, const Font& font);
-void draw_colorbar_text(Image& img, const Layout& L, const std::vector<double>& ticks, int decimals,
-                        const std::string& label, const Font& font);
+void draw_colorbar_text(Image& img, const Layout& L, const TickSet& ticks, const std::string& label,
+                        const Font& font);
 void draw_titles(Image& img, const Layout& L, const std::string& title, const std::string& subtitle,
                  const Resources& res);
 
