@@ -11,6 +11,7 @@ add_library(vca_cli STATIC
 target_include_directories(vca_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vca_cli PUBLIC vca::mesh vca::solver vca::render vca::design vca::dynamics CLI11::CLI11
                                      nlohmann_json::nlohmann_json)
+target_link_libraries(vca_cli PUBLIC vca::plot)  # fit.png of vca identify
 vca_set_warnings(vca_cli)
 
 add_executable(vca src/main.cpp)

@@ -12,7 +12,8 @@
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/dynamics/identify.hpp>
-#include <vca/dynamics/plot_png.hpp>
+#include <vca/plot/chart.hpp>
+#include <vca/raster/png.hpp>
 
 #include "commands.hpp"
 
@@ -61,14 +62,13 @@ int run_identify(const IdentifyOptions& o) {
   csv.columns = {"t_s", "V_cmd_V", "x_mm", "x_fit_mm"};
   for (std::size_t k = 0; k < d.t.size(); ++k) csv.rows.push_back({d.t[k], d.V[k], d.x[k], r.x_fit[k]});
   out.write("fit.csv", [&](std::ostream& s) { write_csv(s, csv); });
-  plot::LinePlot lp{fmt::format("Identified G(s) = {:.1f} / (s^2 + {:.3f} s + {:.3f})", r.K, r.a1, r.a0),
-                    "time [s]", "position x [mm]", {}};
-  lp.series.push_back({"measured", d.t, d.x, {31, 119, 180}, 1.5, false});
-  lp.series.push_back({"fitted G(s)", d.t, r.x_fit, {214, 39, 40}, 1.5, true});
-  const auto png = plot::encode_png(plot::render(lp));
-  out.write("fit.png", [&](std::ostream& s) {
-    s.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-  });
+  plot::Panel fit{fmt::format("Identified G(s) = {:.1f} / (s^2 + {:.3f} s + {:.3f})", r.K, r.a1, r.a0),
+                  "time [s]", "position x [mm]", {}};
+  fit.x_margin = 0;
+  fit.series.push_back({"measured", d.t, d.x, {31, 119, 180}, 1.5, plot::Style::Line});
+  fit.series.push_back({"fitted G(s)", d.t, r.x_fit, {214, 39, 40}, 1.5, plot::Style::Dashed});
+  const raster::Image img = plot::render(plot::Figure{{std::move(fit)}}).image;
+  out.write("fit.png", [&](std::ostream& s) { raster::write_png(img, s); });
   out.commit();
   log::info("identify: K = {:.2f} mm/(V s^2), a1 = {:.4f} 1/s, a0 = {:.4f} 1/s^2 (fit {:.2f} %) -> {}",
             r.K, r.a1, r.a0, r.fit_percent, o.out);

@@ -8,7 +8,8 @@
 
 #include <vca/common/csv.hpp>
 #include <vca/common/units.hpp>
-#include <vca/dynamics/plot_png.hpp>
+#include <vca/plot/chart.hpp>
+#include <vca/raster/png.hpp>
 
 namespace vca::dynamics {
 
@@ -128,27 +129,22 @@ void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTab
     V.push_back(s.V_cmd), I.push_back(s.I), T.push_back(s.T - units::celsius_offset);
   }
   const std::string loop = p.ctrl.closed_loop ? "closed loop" : "open loop";
-  auto emit = [&](const std::string& name, plot::LinePlot lp) {
-    const auto bytes = plot::encode_png(plot::render(lp));
-    out.write(prefix + name, [&](std::ostream& o) {
-      o.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    });
+  // One 1000 x 600 panel per quantity over time (no margin on the time axis).
+  auto emit = [&](const std::string& name, const std::string& title, const std::string& ylabel,
+                  std::vector<plot::Series> series) {
+    plot::Panel panel{title, "time [s]", ylabel, std::move(series)};
+    panel.x_margin = 0;
+    const raster::Image img = plot::render(plot::Figure{{std::move(panel)}}).image;
+    out.write(prefix + name, [&](std::ostream& o) { raster::write_png(img, o); });
   };
-  plot::LinePlot pos{fmt::format("Rotor position ({}, {} input)", loop, signal_name(p.input.kind)),
-                     "time [s]", "position x [mm]", {}};
-  pos.series.push_back({"x (model)", t, x, {31, 119, 180}, 2.0, false});
-  if (p.ctrl.closed_loop) pos.series.push_back({"reference", t, xr, {214, 39, 40}, 1.5, true});
-  emit("position.png", pos);
-  plot::LinePlot ce{"Control effort (command voltage to the servo amplifier)", "time [s]",
-                    "V_cmd [V]", {}};
-  ce.series.push_back({"", t, V, {44, 160, 44}, 2.0, false});
-  emit("control_effort.png", ce);
-  plot::LinePlot cu{"Coil current", "time [s]", "I [A]", {}};
-  cu.series.push_back({"", t, I, {255, 127, 14}, 2.0, false});
-  emit("current.png", cu);
-  plot::LinePlot te{"Coil temperature", "time [s]", "T_coil [C]", {}};
-  te.series.push_back({"", t, T, {148, 103, 189}, 2.0, false});
-  emit("temperature.png", te);
+  std::vector<plot::Series> pos{{"x (model)", t, x, {31, 119, 180}, 2.0, plot::Style::Line}};
+  if (p.ctrl.closed_loop) pos.push_back({"reference", t, xr, {214, 39, 40}, 1.5, plot::Style::Dashed});
+  emit("position.png", fmt::format("Rotor position ({}, {} input)", loop, signal_name(p.input.kind)),
+       "position x [mm]", std::move(pos));
+  emit("control_effort.png", "Control effort (command voltage to the servo amplifier)", "V_cmd [V]",
+       {{"", t, V, {44, 160, 44}, 2.0, plot::Style::Line}});
+  emit("current.png", "Coil current", "I [A]", {{"", t, I, {255, 127, 14}, 2.0, plot::Style::Line}});
+  emit("temperature.png", "Coil temperature", "T_coil [C]", {{"", t, T, {148, 103, 189}, 2.0, plot::Style::Line}});
 }
 
 }  // namespace vca::dynamics

@@ -9,8 +9,10 @@
 #include <vca/dynamics/metrics.hpp>
 #include <vca/dynamics/params.hpp>
 #include <vca/dynamics/pchip.hpp>
-#include <vca/dynamics/plot_png.hpp>
 #include <vca/dynamics/tables.hpp>
+#include <vca/plot/chart.hpp>
+#include <vca/raster/png.hpp>
+#include <vca/raster/ticks.hpp>
 
 using namespace vca::dynamics;
 
@@ -127,30 +129,32 @@ TEST(Metrics, FirstOrderStepClosedForm) {
 }
 
 TEST(PlotPng, TicksAndPixels) {
-  const auto t = vca::plot::nice_ticks(0.0, 1.0, 5);
+  const auto t = vca::raster::nice_ticks(0.0, 1.0, 5).values;
   ASSERT_EQ(t.size(), 6u);
   EXPECT_DOUBLE_EQ(t[1], 0.2);
-  vca::plot::LinePlot lp{"Title", "time [s]", "x [mm]", {}};
-  lp.series.push_back({"flat", {0.0, 1.0}, {0.5, 0.5}, {200, 0, 0}, 3.0, false});
-  lp.series.push_back({"", {0.0, 1.0}, {0.0, 1.0}, {0, 0, 200}, 3.0, false});
-  vca::plot::PlotFrame f{};
-  const auto img = vca::plot::render(lp, &f);
+  vca::plot::Panel lp{"Title", "time [s]", "x [mm]", {}};
+  lp.x_margin = 0;
+  lp.series.push_back({"flat", {0.0, 1.0}, {0.5, 0.5}, {200, 0, 0}, 3.0, vca::plot::Style::Line});
+  lp.series.push_back({"", {0.0, 1.0}, {0.0, 1.0}, {0, 0, 200}, 3.0, vca::plot::Style::Line});
+  const auto fig = vca::plot::render(vca::plot::Figure{{lp}});
+  const vca::plot::PlotFrame f = fig.frames[0];
+  const auto& img = fig.image;
   EXPECT_EQ(img.width, 1000);
   EXPECT_EQ(img.height, 600);
   // The red line crosses the plot area at y = 0.5 away from the blue diagonal.
   const int xq = f.to_px_x(0.8), yq = f.to_px_y(0.5);
   const auto c = img.at(xq, yq);
-  EXPECT_GT(c[0], 150);
-  EXPECT_LT(c[1], 80);
+  EXPECT_GT(c.r, 150);
+  EXPECT_LT(c.g, 80);
   const auto b = img.at(f.to_px_x(0.25), f.to_px_y(0.25));  // on the diagonal
-  EXPECT_GT(b[2], 150);
-  EXPECT_LT(b[0], 80);
+  EXPECT_GT(b.b, 150);
+  EXPECT_LT(b.r, 80);
   const auto w = img.at(f.to_px_x(0.75), f.to_px_y(0.2));   // empty plot area: white or grid
-  EXPECT_GT(w[0], 200);
+  EXPECT_GT(w.r, 200);
   // The title band has dark (text) pixels.
   int dark = 0;
   for (int x = 0; x < img.width; ++x)
-    for (int y = 0; y < f.top - 2; ++y) dark += img.at(x, y)[0] < 100;
+    for (int y = 0; y < f.top - 2; ++y) dark += img.at(x, y).r < 100;
   EXPECT_GT(dark, 20);
-  EXPECT_EQ(vca::plot::encode_png(img)[1], 'P');
+  EXPECT_EQ(vca::raster::encode_png(img)[1], 'P');
 }

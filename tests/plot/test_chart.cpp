@@ -100,25 +100,25 @@ TEST(Chart, FixedRangesClipTheData) {
 TEST(Chart, MarkersOfEachStyle) {
   Panel p;
   p.x_range = Range{0, 10};
-  p.y_range = Range{0, 10};  // ticks at even values: the markers at odd x sit between grid lines
-  p.series.push_back({"", {3}, {5}, kRed, 6.0, Style::Disc});
-  p.series.push_back({"", {5}, {5}, kBlue, 5.0, Style::Square});
-  p.series.push_back({"", {7}, {5}, kGreen, 7.0, Style::Cross});
-  p.series.push_back({"", {9}, {5}, kOrange, 3.0, Style::Dots});
+  p.y_range = Range{0, 10};  // ticks at steps >= 1: the markers at x.5 sit between grid lines
+  p.series.push_back({"", {1.5}, {5.5}, kRed, 6.0, Style::Disc});
+  p.series.push_back({"", {3.5}, {5.5}, kBlue, 5.0, Style::Square});
+  p.series.push_back({"", {5.5}, {5.5}, kGreen, 7.0, Style::Cross});
+  p.series.push_back({"", {7.5}, {5.5}, kOrange, 3.0, Style::Dots});
   const auto r = render(one(p));
   const PlotFrame& f = r.frames[0];
   const Image& im = r.image;
-  const int y = f.to_px_y(5);
+  const int y = f.to_px_y(5.5);
   // Disc of radius 6: opaque where pixel centres are within 5.5 px of its centre, untouched
   // beyond 6.5 px (the point lies anywhere in pixel (xd, y)).
-  const int xd = f.to_px_x(3);
+  const int xd = f.to_px_x(1.5);
   EXPECT_EQ(im.at(xd, y), kRed);
   EXPECT_EQ(im.at(xd + 3, y + 3), kRed);   // <= 4.95 px
   EXPECT_EQ(im.at(xd + 8, y), kWhite);     // >= 7.5 px
   EXPECT_EQ(im.at(xd + 6, y + 6), kWhite);  // >= 7.8 px
   // Square of half side 5 around the continuous point (x_of, y_of).
-  const double X = f.x_of(5), Y = f.y_of(5);
-  const int xs = f.to_px_x(5);
+  const double X = f.x_of(3.5), Y = f.y_of(5.5);
+  const int xs = f.to_px_x(3.5);
   EXPECT_EQ(im.at(xs + 4, y + 4), kBlue);
   EXPECT_EQ(im.at(xs - 4, y - 4), kBlue);
   EXPECT_EQ(im.at(static_cast<int>(std::ceil(X + 5)), y), kWhite);
@@ -127,14 +127,14 @@ TEST(Chart, MarkersOfEachStyle) {
   EXPECT_GE(full, 81);
   EXPECT_LE(full, 100);
   // Cross: arms along the diagonals, nothing between them on the axes.
-  const int xc = f.to_px_x(7);
+  const int xc = f.to_px_x(5.5);
   EXPECT_EQ(im.at(xc, y), kGreen);
   EXPECT_EQ(im.at(xc + 4, y + 4), kGreen);
   EXPECT_EQ(im.at(xc - 4, y + 4), kGreen);
   EXPECT_EQ(im.at(xc + 6, y), kWhite);
   EXPECT_EQ(im.at(xc, y - 6), kWhite);
   // Dots: 80 % opaque.
-  EXPECT_EQ(im.at(f.to_px_x(9), y), over_white(kOrange, 0.8));
+  EXPECT_EQ(im.at(f.to_px_x(7.5), y), over_white(kOrange, 0.8));
 }
 
 TEST(Chart, DashesAlongThePath) {

@@ -199,7 +199,7 @@ PlotFrame draw_panel(Image& img, Coverage& cov, const Text& text, const Panel& p
   f.x0 = xr.lo, f.x1 = xr.hi, f.y0 = yr.lo, f.y1 = yr.hi;
   f.top = static_cast<int>(2.6 * fs);
   f.bottom = H - static_cast<int>(3.4 * fs);
-  // Tick spacing at least 4 label heights in y and 6 in x.
+  // Tick spacing at least 4 label heights in y and 5 in x (labels of up to ~7 digits fit).
   const TickSet yt = raster::nice_ticks(f.y0, f.y1, std::max(2, static_cast<int>((f.bottom - f.top) / (4 * fs))));
   double ylab_w = 0;
   for (double v : yt.values) ylab_w = std::max(ylab_w, text.width(raster::tick_label(v, yt), fs));
@@ -207,7 +207,7 @@ PlotFrame draw_panel(Image& img, Coverage& cov, const Text& text, const Panel& p
   f.right = ox + pw - 1 - static_cast<int>(1.5 * fs);
   if (f.right - f.left < 16 || f.bottom - f.top < 16)
     throw std::invalid_argument(fmt::format("plot '{}': {}x{} px is too small for the labels", p.title, pw, H));
-  const TickSet xt = raster::nice_ticks(f.x0, f.x1, std::max(2, static_cast<int>((f.right - f.left) / (6 * fs))));
+  const TickSet xt = raster::nice_ticks(f.x0, f.x1, std::max(2, static_cast<int>((f.right - f.left) / (5 * fs))));
 
   // Grid, ticks and tick labels.
   const double mid = 0.35 * text.ascent(fs);  // baseline offset that centres digits on a row
