@@ -1,13 +1,10 @@
 # vca_design: the paper's analytic CVCA magnetic circuit (section 2.1), its multi-objective
 # optimisation by NSGA-II (section 2.2), hypervolume, selection, stator sizing and the outputs of
 # `vca optimize` (pareto.csv, optimize.json, pareto.png). docs/theory.md section 5.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-
 vca_add_module(design
   SOURCES src/nondominated.cpp src/hypervolume.cpp src/variation.cpp src/nsga2.cpp
           src/test_problems.cpp
           src/circuit.cpp src/cvca_problem.cpp src/cvca_front.cpp src/paper_check.cpp
-          src/settings.cpp src/candidate.cpp src/optimize.cpp src/raster_plot.cpp
+          src/settings.cpp src/candidate.cpp src/optimize.cpp
   PUBLIC_DEPS vca::mesh
-  PRIVATE_DEPS PkgConfig::STB nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS vca::plot nlohmann_json::nlohmann_json)

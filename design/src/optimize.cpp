@@ -14,8 +14,8 @@
 #include <vca/common/units.hpp>
 #include <vca/design/cvca_front.hpp>
 #include <vca/design/hypervolume.hpp>
-
-#include "raster_plot.hpp"
+#include <vca/plot/chart.hpp>
+#include <vca/raster/png.hpp>
 
 namespace vca::design {
 
@@ -270,10 +270,11 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   using plot::Color;
   using plot::Series;
   using plot::Style;
+  // Series: legend name, x, y, colour, size (marker radius / line width [px]), style.
   const auto& s = res.settings;
   const Color front_c{31, 119, 180}, exact_c{40, 40, 40}, sel_c{214, 39, 40}, rnd_c{255, 127, 14},
       paper_c{44, 160, 44};
-  Series pts{{}, {}, front_c, Style::Dots, 2.2, fmt::format("NSGA-II front ({} designs)", res.front.size())};
+  Series pts{fmt::format("NSGA-II front ({} designs)", res.front.size()), {}, {}, front_c, 2.2, Style::Dots};
   Series pts2 = pts;
   pts2.x.clear();
   for (const auto& row : res.front) {
@@ -284,7 +285,7 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   }
   pts2.y.clear();
   for (const auto& row : res.front) pts2.y.push_back(row.design.r_m / mm);
-  Series exact{{}, {}, exact_c, Style::Line, 1.4, "exact front (T5.29), r_m = r"};
+  Series exact{"exact front (T5.29), r_m = r", {}, {}, exact_c, 1.4, Style::Line};
   const auto ef = cvca_reference_front(s.spec, s.bounds, s.limits, 400);
   for (std::size_t i = 0; i < ef.size() / 3; ++i) {
     exact.x.push_back(ef[3 * i + 1] / mm);
@@ -293,9 +294,9 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   const auto& d = res.front[res.selected].design;
   const auto& q = res.rounded.geo;
   const auto& t3 = res.table3.geo;
-  Series sel{{d.g / mm}, {d.r / mm}, sel_c, Style::Disc, 6, fmt::format("selected ({})", rule_name(s.selection))};
-  Series rnd{{q.g / mm}, {q.r / mm}, rnd_c, Style::Square, 5, "selected, rounded to mm"};
-  Series paper{{t3.g / mm}, {t3.r / mm}, paper_c, Style::Cross, 7, "paper, Table 3"};
+  Series sel{fmt::format("selected ({})", rule_name(s.selection)), {d.g / mm}, {d.r / mm}, sel_c, 6, Style::Disc};
+  Series rnd{"selected, rounded to mm", {q.g / mm}, {q.r / mm}, rnd_c, 5, Style::Square};
+  Series paper{"paper, Table 3", {t3.g / mm}, {t3.r / mm}, paper_c, 7, Style::Cross};
 
   plot::Panel p1;
   p1.title = "Pareto front: core radius over air gap";
@@ -309,17 +310,21 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   p2.ylabel = "magnet radius r_m [mm]";
   double hi = 0;
   for (double v : pts2.x) hi = std::max(hi, v);
-  Series diag{{0, hi * 1.05}, {0, hi * 1.05}, Color{150, 150, 150}, Style::DashedLine, 1.2, "r_m = r (constraint g7)"};
-  Series sel2{{d.r / mm}, {d.r_m / mm}, sel_c, Style::Disc, 6, ""};
-  Series rnd2{{q.r / mm}, {q.r_m / mm}, rnd_c, Style::Square, 5, ""};
-  Series paper2{{t3.r / mm}, {t3.r_m / mm}, paper_c, Style::Cross, 7, ""};
-  pts2.label = "";
+  Series diag{"r_m = r (constraint g7)", {0, hi * 1.05}, {0, hi * 1.05}, Color{150, 150, 150}, 1.2, Style::Dashed};
+  Series sel2{"", {d.r / mm}, {d.r_m / mm}, sel_c, 6, Style::Disc};
+  Series rnd2{"", {q.r / mm}, {q.r_m / mm}, rnd_c, 5, Style::Square};
+  Series paper2{"", {t3.r / mm}, {t3.r_m / mm}, paper_c, 7, Style::Cross};
+  pts2.name = "";
   p2.series = {diag, pts2, sel2, rnd2, paper2};
 
-  bool font_ok = true;
-  auto png = plot::render_png({p1, p2}, 1400, 620, "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", &font_ok);
-  if (!font_ok) log::warn("pareto.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
-  return png;
+  plot::Figure fig;
+  fig.panels = {p1, p2};
+  fig.width = 1400;
+  fig.height = 620;
+  fig.require_font = false;
+  const plot::RenderedFigure pic = plot::render(fig);
+  if (!pic.text) log::warn("pareto.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
+  return raster::encode_png(pic.image);
 }
 
 void write_optimize_outputs(const OptimizeResult& res, OutputDir& out, const std::string& prefix) {
