@@ -29,13 +29,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   const auto all = B.is_element() ? B.element : B.nodal;
   const double B_all = *std::max_element(all.begin(), all.end());
   const double est_hi = opt.B_max.value_or(B_all > 0 ? B_all : 1.0);
-  LayoutSpec spec;
-  spec.width = opt.width;
-  spec.height = opt.height;
-  spec.mirror = opt.mirror;
-  spec.mesh_box = mesh_box(mesh);
-  spec.focus = focus_box(mesh);
-  spec.window = opt.window;
+  LayoutSpec spec = layout_spec(mesh, opt);
   {
     const TickSet t = nice_ticks(0, est_hi, 6);
     for (double v : t.values) spec.cbar_labels.push_back(tick_label(v, t));

@@ -78,6 +78,17 @@ mesh::Box focus_box(const mesh::TriMesh& mesh) {
   return any ? bbox_of(mesh, &normal) : mesh_box(mesh);
 }
 
+LayoutSpec layout_spec(const mesh::TriMesh& mesh, const PlotOptions& opt) {
+  LayoutSpec spec;
+  spec.width = opt.width;
+  spec.height = opt.height;
+  spec.mirror = opt.mirror;
+  spec.mesh_box = mesh_box(mesh);
+  spec.focus = focus_box(mesh);
+  spec.window = opt.window;
+  return spec;
+}
+
 std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& w, bool mirror) {
   std::vector<char> vis(mesh.num_triangles(), 0);
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {

@@ -69,6 +69,9 @@ struct BSource {
 mesh::Box mesh_box(const mesh::TriMesh& mesh);
 mesh::Box focus_box(const mesh::TriMesh& mesh);
 
+/// Image size, mirror, window and the mesh's boxes of @p opt and @p mesh (no colour-bar labels).
+LayoutSpec layout_spec(const mesh::TriMesh& mesh, const PlotOptions& opt);
+
 /// Triangles whose bounding box meets the window (or its mirror image when mirrored), except
 /// those of the open-boundary shell (its fields are the mapped ones, not physical).
 std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& window, bool mirror);

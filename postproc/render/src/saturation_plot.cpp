@@ -81,13 +81,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   }
   out.saturated = out.max_ratio > 1.0;
 
-  LayoutSpec spec;
-  spec.width = opt.width;
-  spec.height = opt.height;
-  spec.mirror = opt.mirror;
-  spec.mesh_box = mesh_box(mesh);
-  spec.focus = focus_box(mesh);
-  spec.window = opt.window;
+  LayoutSpec spec = layout_spec(mesh, opt);
   spec.cbar_top_box = true;
   spec.cbar_labels = {"0.0", "0.2", "1.0", "> 1"};
   Layout L = compute_layout(spec, res.regular);
