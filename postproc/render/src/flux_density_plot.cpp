@@ -29,16 +29,10 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   const auto all = B.is_element() ? B.element : B.nodal;
   const double B_all = *std::max_element(all.begin(), all.end());
   const double est_hi = opt.B_max.value_or(B_all > 0 ? B_all : 1.0);
-  LayoutSpec spec;
-  spec.width = opt.width;
-  spec.height = opt.height;
-  spec.mirror = opt.mirror;
-  spec.mesh_box = mesh_box(mesh);
-  spec.focus = focus_box(mesh);
-  spec.window = opt.window;
+  LayoutSpec spec = layout_spec(mesh, opt);
   {
     const TickSet t = nice_ticks(0, est_hi, 6);
-    for (double v : t.values) spec.cbar_labels.push_back(format_fixed(v, t.decimals));
+    for (double v : t.values) spec.cbar_labels.push_back(tick_label(v, t));
   }
   Layout L = compute_layout(spec, res.regular);
   PlotFrame& f = L.frame;
@@ -113,7 +107,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
     lap("gl finish+read");
   }
   draw_axes_text(out.image, L, res.regular);
-  draw_colorbar_text(out.image, L, f.cbar_ticks, cticks.decimals, "|B| [T]", res.regular);
+  draw_colorbar_text(out.image, L, cticks, "|B| [T]", res.regular);
   std::string sub = "Flux density |B| [T]";
   if (out.dpsi > 0) sub += fmt::format(" and flux lines, {} between neighbouring lines", format_flux(kTwoPi * out.dpsi));
   draw_titles(out.image, L, opt.title, sub, res);

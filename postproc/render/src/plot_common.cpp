@@ -78,6 +78,17 @@ mesh::Box focus_box(const mesh::TriMesh& mesh) {
   return any ? bbox_of(mesh, &normal) : mesh_box(mesh);
 }
 
+LayoutSpec layout_spec(const mesh::TriMesh& mesh, const PlotOptions& opt) {
+  LayoutSpec spec;
+  spec.width = opt.width;
+  spec.height = opt.height;
+  spec.mirror = opt.mirror;
+  spec.mesh_box = mesh_box(mesh);
+  spec.focus = focus_box(mesh);
+  spec.window = opt.window;
+  return spec;
+}
+
 std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& w, bool mirror) {
   std::vector<char> vis(mesh.num_triangles(), 0);
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
@@ -199,11 +210,11 @@ void draw_axes_text(Image& img, const Layout& L, const Font& font) {
   const PlotFrame& f = L.frame;
   const double y_lab = f.y1 + L.tick_len + 0.3 * L.s + font.ascent(L.tick_px);
   for (std::size_t i = 0; i < L.r_ticks.values.size(); ++i)
-    font.draw(img, f.x_of(f.r_ticks[i]), y_lab, format_fixed(L.r_ticks.values[i], L.r_ticks.decimals), L.tick_px, kText, Align::Center);
+    font.draw(img, f.x_of(f.r_ticks[i]), y_lab, tick_label(L.r_ticks.values[i], L.r_ticks), L.tick_px, kText, Align::Center);
   const double mid_y = 0.35 * font.ascent(L.tick_px);
   double widest = 0;
   for (std::size_t i = 0; i < L.z_ticks.values.size(); ++i) {
-    const std::string s = format_fixed(L.z_ticks.values[i], L.z_ticks.decimals);
+    const std::string s = tick_label(L.z_ticks.values[i], L.z_ticks);
     widest = std::max(widest, font.width(s, L.tick_px));
     font.draw(img, f.x0 - L.tick_len - 0.3 * L.s, f.y_of(f.z_ticks[i]) + mid_y, s, L.tick_px, kText, Align::Right);
   }
@@ -213,14 +224,14 @@ void draw_axes_text(Image& img, const Layout& L, const Font& font) {
                "z [mm]", L.label_px, kText, Align::Center);
 }
 
-void draw_colorbar_text(Image& img, const Layout& L, const std::vector<double>& ticks, int decimals,
-                        const std::string& label, const Font& font) {
+void draw_colorbar_text(Image& img, const Layout& L, const TickSet& ticks, const std::string& label,
+                        const Font& font) {
   const PlotFrame& f = L.frame;
   const double x = f.cbar_x1 + L.tick_len + 0.3 * L.s;
   const double mid_y = 0.35 * font.ascent(L.tick_px);
   double widest = 0;
-  for (double v : ticks) {
-    const std::string s = format_fixed(v, decimals);
+  for (double v : ticks.values) {
+    const std::string s = tick_label(v, ticks);
     widest = std::max(widest, font.width(s, L.tick_px));
     font.draw(img, x, f.cbar_y_of(v) + mid_y, s, L.tick_px, kText);
   }

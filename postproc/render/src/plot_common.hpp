@@ -10,7 +10,6 @@
 #include <vca/render/tessellate.hpp>
 
 #include "canvas.hpp"
-#include "font.hpp"
 #include "layout.hpp"
 
 namespace vca::render::detail {
@@ -18,8 +17,8 @@ namespace vca::render::detail {
 /// What a Renderer owns across calls.
 struct Resources {
   GlContext gl;
-  Font regular{VCA_FONT_REGULAR};
-  Font bold{VCA_FONT_BOLD};
+  Font regular{raster::kDejaVuSans};
+  Font bold{raster::kDejaVuSansBold};
 };
 
 inline constexpr Rgb8 kText{25, 25, 25};
@@ -70,6 +69,9 @@ struct BSource {
 mesh::Box mesh_box(const mesh::TriMesh& mesh);
 mesh::Box focus_box(const mesh::TriMesh& mesh);
 
+/// Image size, mirror, window and the mesh's boxes of @p opt and @p mesh (no colour-bar labels).
+LayoutSpec layout_spec(const mesh::TriMesh& mesh, const PlotOptions& opt);
+
 /// Triangles whose bounding box meets the window (or its mirror image when mirrored), except
 /// those of the open-boundary shell (its fields are the mapped ones, not physical).
 std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& window, bool mirror);
@@ -95,8 +97,8 @@ void draw_axes_gl(Canvas& c, const Layout& L);
 void draw_colorbar_gl(Canvas& c, const Layout& L, const std::vector<double>& ticks);
 /// Their text: tick labels, "r [mm]", "z [mm]", the colour bar's tick labels and its label.
 void draw_axes_text(Image& img, const Layout& L, const Font& font);
-void draw_colorbar_text(Image& img, const Layout& L, const std::vector<double>& ticks, int decimals,
-                        const std::string& label, const Font& font);
+void draw_colorbar_text(Image& img, const Layout& L, const TickSet& ticks, const std::string& label,
+                        const Font& font);
 void draw_titles(Image& img, const Layout& L, const std::string& title, const std::string& subtitle,
                  const Resources& res);
 

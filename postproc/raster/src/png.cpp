@@ -1,57 +1,20 @@
-// PNG files through libpng: 8-bit RGB out, anything libpng reads in (converted to RGBA8).
-#include <vca/render/image.hpp>
+// PNG through libpng: 8-bit RGB out, anything libpng reads in (converted to RGBA8).
+#include <vca/raster/png.hpp>
 
 #include <csetjmp>
-#include <cstdlib>
-#include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <png.h>
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 #include <vca/common/output_dir.hpp>
 
-namespace vca::render {
-
-namespace {
-constexpr std::size_t kHuge = std::size_t{2} << 20;
-constexpr std::size_t kHugeMin = std::size_t{4} << 20;
-}  // namespace
-
-template <class T>
-T* PixelAllocator<T>::allocate(std::size_t n) {
-  const std::size_t bytes = n * sizeof(T);
-  if (bytes < kHugeMin) return static_cast<T*>(::operator new(bytes));
-  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-  void* p = std::aligned_alloc(kHuge, rounded);
-  if (!p) throw std::bad_alloc();
-#ifdef __linux__
-  ::madvise(p, rounded, MADV_HUGEPAGE);  // a hint: ignored where THP is off
-#endif
-  return static_cast<T*>(p);
-}
-
-template <class T>
-void PixelAllocator<T>::deallocate(T* p, std::size_t n) noexcept {
-  if (n * sizeof(T) < kHugeMin) ::operator delete(p);
-  else std::free(p);
-}
-
-template struct PixelAllocator<std::uint8_t>;
-
-Image::Image(int w, int h, Rgb8 fill) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4) {
-  for (std::size_t i = 0; i < rgba.size(); i += 4) {
-    rgba[i] = fill.r;
-    rgba[i + 1] = fill.g;
-    rgba[i + 2] = fill.b;
-    rgba[i + 3] = 255;
-  }
-}
+namespace vca::raster {
 
 namespace {
 
@@ -68,6 +31,48 @@ void write_to_ostream(png_structp png, png_bytep data, png_size_t n) {
   out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(n));
 }
 void flush_ostream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(png))->flush(); }
+
+struct MemoryReader {
+  std::span<const std::uint8_t> bytes;
+  std::size_t pos = 0;
+};
+void read_from_memory(png_structp png, png_bytep data, png_size_t n) {
+  auto* in = static_cast<MemoryReader*>(png_get_io_ptr(png));
+  if (n > in->bytes.size() - in->pos) png_error(png, "truncated PNG data");
+  std::memcpy(data, in->bytes.data() + in->pos, n);
+  in->pos += n;
+}
+
+// @p what prefixes the error messages ("decode_png", "read_png: FILE").
+Image decode(std::span<const std::uint8_t> bytes, const std::string& what) {
+  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) throw std::runtime_error(what + ": not a PNG");
+  std::string error;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  MemoryReader reader{bytes, 0};
+  Image img;
+  std::vector<png_bytep> rows;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw std::runtime_error(what + ": " + (error.empty() ? "libpng failed" : error));
+  }
+  png_set_read_fn(png, &reader, read_from_memory);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_gray_to_rgb(png);
+  png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+  png_read_update_info(png, info);
+  img.width = static_cast<int>(png_get_image_width(png, info));
+  img.height = static_cast<int>(png_get_image_height(png, info));
+  img.rgba.assign(static_cast<std::size_t>(img.width) * img.height * 4, 0);
+  rows.resize(static_cast<std::size_t>(img.height));
+  for (int y = 0; y < img.height; ++y) rows[static_cast<std::size_t>(y)] = img.pixel(0, y);
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return img;
+}
 
 }  // namespace
 
@@ -109,36 +114,20 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   write_file_atomic(path, [&](std::ostream& out) { write_png(image, out); });
 }
 
-Image read_png(const std::filesystem::path& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw std::runtime_error("read_png: cannot open " + path.string());
-  std::string error;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  Image img;
-  std::vector<png_bytep> rows;
-  if (!png || !info || setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    std::fclose(f);
-    throw std::runtime_error("read_png: " + path.string() + ": " + (error.empty() ? "not a PNG" : error));
-  }
-  png_init_io(png, f);
-  png_read_info(png, info);
-  png_set_expand(png);
-  png_set_strip_16(png);
-  png_set_gray_to_rgb(png);
-  png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
-  png_read_update_info(png, info);
-  img.width = static_cast<int>(png_get_image_width(png, info));
-  img.height = static_cast<int>(png_get_image_height(png, info));
-  img.rgba.assign(static_cast<std::size_t>(img.width) * img.height * 4, 0);
-  rows.resize(img.height);
-  for (int y = 0; y < img.height; ++y) rows[y] = &img.rgba[static_cast<std::size_t>(y) * img.width * 4];
-  png_read_image(png, rows.data());
-  png_read_end(png, nullptr);
-  png_destroy_read_struct(&png, &info, nullptr);
-  std::fclose(f);
-  return img;
+std::vector<std::uint8_t> encode_png(const Image& image) {
+  std::ostringstream out(std::ios::binary);
+  write_png(image, out);
+  const std::string s = std::move(out).str();
+  return {s.begin(), s.end()};
 }
 
-}  // namespace vca::render
+Image decode_png(std::span<const std::uint8_t> bytes) { return decode(bytes, "decode_png"); }
+
+Image read_png(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("read_png: cannot open " + path.string());
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return decode(bytes, "read_png: " + path.string());
+}
+
+}  // namespace vca::raster

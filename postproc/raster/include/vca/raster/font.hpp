@@ -1,29 +1,36 @@
 #pragma once
-// Text for the images: TrueType glyphs rasterised by stb_truetype (Debian's compiled libstb),
-// alpha-blended onto the image on the CPU after the OpenGL pass.
+// Text: TrueType glyphs rasterised by stb_truetype (Debian's compiled libstb, kept private) at
+// sub-pixel pen positions with kerning, alpha-blended onto an Image.
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <stb/stb_truetype.h>
+#include <vca/raster/image.hpp>
 
-#include <vca/render/image.hpp>
+namespace vca::raster {
 
-namespace vca::render::detail {
+/// Debian's fonts-dejavu-core (scripts/install-deps).
+inline constexpr const char* kDejaVuSans = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+inline constexpr const char* kDejaVuSansBold = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
 enum class Align { Left, Center, Right };
 
+/// Font sizes are pixel heights px = ascent + descent (stbtt_ScaleForPixelHeight).
 class Font {
  public:
   /// Loads a .ttf file; throws std::runtime_error naming the file if it is missing or invalid.
   explicit Font(const std::string& path);
+  ~Font();
+  Font(Font&&) noexcept;
+  Font& operator=(Font&&) noexcept;
   Font(const Font&) = delete;
   Font& operator=(const Font&) = delete;
 
   /// Ascent above and descent below the baseline for a font of pixel height @p px [px, > 0].
   double ascent(double px) const;
   double descent(double px) const;
-  /// Advance width of UTF-8 @p text [px].
+  /// Advance width of UTF-8 @p text including kerning [px].
   double width(std::string_view text, double px) const;
 
   /// Draw UTF-8 @p text with its baseline at y; x is the left end, centre or right end.
@@ -35,21 +42,11 @@ class Font {
                Align align = Align::Center) const;
 
  private:
-  /// Glyphs rasterised into a horizontal alpha canvas; origin (ox, oy) is the pen start on
-  /// the baseline inside the canvas.
-  struct Canvas {
-    int w = 0, h = 0;
-    double ox = 0, oy = 0;
-    std::vector<unsigned char> alpha;
-  };
-  Canvas rasterise(std::string_view text, double px, double frac_x) const;
-
-  std::string path_;
-  std::vector<unsigned char> data_;
-  stbtt_fontinfo info_{};
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
-/// Decode UTF-8 into code points (invalid bytes become U+FFFD).
+/// Decode UTF-8 into code points (invalid or truncated sequences become U+FFFD).
 std::vector<int> decode_utf8(std::string_view s);
 
-}  // namespace vca::render::detail
+}  // namespace vca::raster
