@@ -8,6 +8,6 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 vca_add_module(render
   SOURCES src/colormap.cpp src/viridis_data.cpp src/gl_context.cpp
           src/tessellate.cpp src/layout.cpp src/canvas.cpp src/plot_common.cpp src/flux_density_plot.cpp
-          src/saturation_plot.cpp src/renderer.cpp
+          src/saturation_plot.cpp src/renderer.cpp src/series.cpp
   PUBLIC_DEPS vca::mesh vca::raster
   PRIVATE_DEPS PkgConfig::OSMESA)

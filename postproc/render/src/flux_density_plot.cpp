@@ -18,6 +18,13 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 }  // namespace
 
+Layout flux_density_layout(const Resources& res, const mesh::TriMesh& mesh, const PlotOptions& opt, double est_hi) {
+  LayoutSpec spec = layout_spec(mesh, opt);
+  const TickSet t = nice_ticks(0, est_hi, 6);
+  for (double v : t.values) spec.cbar_labels.push_back(tick_label(v, t));
+  return compute_layout(spec, res.regular);
+}
+
 FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, std::span<const double> psi,
                                    const BSource& B, const PlotOptions& opt) {
   PhaseTimer lap("flux_density");
@@ -29,12 +36,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   const auto all = B.is_element() ? B.element : B.nodal;
   const double B_all = *std::max_element(all.begin(), all.end());
   const double est_hi = opt.B_max.value_or(B_all > 0 ? B_all : 1.0);
-  LayoutSpec spec = layout_spec(mesh, opt);
-  {
-    const TickSet t = nice_ticks(0, est_hi, 6);
-    for (double v : t.values) spec.cbar_labels.push_back(tick_label(v, t));
-  }
-  Layout L = compute_layout(spec, res.regular);
+  Layout L = flux_density_layout(res, mesh, opt, est_hi);
   PlotFrame& f = L.frame;
 
   const std::vector<char> vis = visible_triangles(mesh, f.window, opt.mirror);
@@ -82,7 +84,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
   std::vector<Segment> flux;
   for (auto& segs : contour_segments(tess, 0, out.psi_levels)) flux.insert(flux.end(), segs.begin(), segs.end());
   const std::vector<float> flux_xy = pixel_segments(flux, f);
-  const std::vector<float> outline_xy = pixel_segments(region_outlines(mesh, edges, vis), f);
+  const std::vector<float> outline_xy = pixel_segments(outline_segments(mesh, edges, vis, opt), f);
 
   lap("arrays+contours+outlines");
   {

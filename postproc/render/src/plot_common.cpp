@@ -135,16 +135,18 @@ std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector
   return level;
 }
 
-std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOptions& opt, double& dpsi) {
+double flux_spacing(double psi_min, double psi_max, const PlotOptions& opt) {
   constexpr double two_pi = 2 * std::numbers::pi;
-  dpsi = 0;
   if (opt.flux_per_line) {
     if (!(*opt.flux_per_line > 0)) throw std::invalid_argument("render: flux_per_line must be positive");
-    dpsi = *opt.flux_per_line / two_pi;
-  } else {
-    if (opt.flux_lines < 1) throw std::invalid_argument("render: flux_lines must be at least 1");
-    if (psi_max > psi_min) dpsi = nearest_125(two_pi * (psi_max - psi_min) / opt.flux_lines) / two_pi;
+    return *opt.flux_per_line / two_pi;
   }
+  if (opt.flux_lines < 1) throw std::invalid_argument("render: flux_lines must be at least 1");
+  return psi_max > psi_min ? nearest_125(two_pi * (psi_max - psi_min) / opt.flux_lines) / two_pi : 0.0;
+}
+
+std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOptions& opt, double& dpsi) {
+  dpsi = flux_spacing(psi_min, psi_max, opt);
   std::vector<double> levels;
   if (!(dpsi > 0) || !(psi_max > psi_min)) return levels;
   const double k0 = std::ceil(psi_min / dpsi), k1 = std::floor(psi_max / dpsi);
@@ -153,6 +155,30 @@ std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOption
   for (double k = k0; k <= k1; k += 1)
     if (k * dpsi > psi_min + eps && k * dpsi < psi_max - eps) levels.push_back(k * dpsi);
   return levels;
+}
+
+std::vector<Segment> outline_segments(const mesh::TriMesh& mesh, const EdgeTable& edges, const std::vector<char>& vis,
+                                      const PlotOptions& opt) {
+  std::vector<char> hidden;
+  if (!opt.hidden_outlines.empty()) {
+    hidden.assign(mesh.regions.size(), 0);
+    for (const auto& name : opt.hidden_outlines) {
+      const auto it = std::find_if(mesh.regions.begin(), mesh.regions.end(), [&](const auto& r) { return r.name == name; });
+      if (it == mesh.regions.end())
+        throw std::invalid_argument(fmt::format("render: hidden_outlines names '{}', which is no region of the mesh", name));
+      hidden[static_cast<std::size_t>(it - mesh.regions.begin())] = 1;
+    }
+  }
+  std::vector<Segment> segs = region_outlines(mesh, edges, vis, hidden);
+  for (const auto& poly : opt.outlines) {
+    const auto& v = poly.vertices;
+    if (v.size() < 2) throw std::invalid_argument("render: an extra outline needs at least two vertices");
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!v[k].allFinite()) throw std::invalid_argument("render: an extra outline has a non-finite vertex");
+      if (v.size() > 2 || k == 0) segs.push_back({v[k], v[(k + 1) % v.size()]});
+    }
+  }
+  return segs;
 }
 
 std::vector<float> pixel_segments(const std::vector<Segment>& segs, const PlotFrame& f) {

@@ -86,6 +86,14 @@ std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector
 /// opt.flux_lines; levels at the extremes are degenerate (psi = 0 on the axis) and left out.
 /// Throws std::invalid_argument for bad options or more than 2000 levels.
 std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOptions& opt, double& dpsi);
+/// The dpsi [Wb/rad] of flux_levels() (0 if psi is constant and flux_per_line unset).
+double flux_spacing(double psi_min, double psi_max, const PlotOptions& opt);
+
+/// Region outlines of the visible triangles, except those of opt.hidden_outlines, plus the edges
+/// of opt.outlines (closed polygons; a two-point one is a single segment). std::invalid_argument
+/// for a polygon of < 2 or non-finite vertices, or a hidden region name the mesh does not have.
+std::vector<Segment> outline_segments(const mesh::TriMesh& mesh, const EdgeTable& edges, const std::vector<char>& vis,
+                                      const PlotOptions& opt);
 
 /// Segments in pixel coordinates (4 floats each).
 std::vector<float> pixel_segments(const std::vector<Segment>& segs, const PlotFrame& f);

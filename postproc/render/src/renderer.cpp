@@ -1,5 +1,7 @@
 #include <vca/render/plot.hpp>
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include <vca/common/units.hpp>
@@ -36,6 +38,11 @@ SaturationImage Renderer::saturation(const mesh::TriMesh& mesh, std::span<const 
                                      const std::vector<RegionSaturation>& regions, const PlotOptions& options) {
   return detail::draw_saturation(impl_->res, mesh, psi, detail::BSource::make(mesh, {}, B_mag.values), regions,
                                  options);
+}
+
+mesh::Box Renderer::view_window(const mesh::TriMesh& mesh, const PlotOptions& options) {
+  if (options.B_max && !(*options.B_max > 0)) throw std::invalid_argument("render: B_max must be positive");
+  return detail::flux_density_layout(impl_->res, mesh, options, options.B_max.value_or(1.0)).frame.window;
 }
 
 FluxDensityImage render_flux_density(const mesh::TriMesh& mesh, std::span<const double> psi,

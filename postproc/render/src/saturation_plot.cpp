@@ -126,7 +126,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
       if (auto seg = level_segment(p, ratio, 1.0)) knee_line.push_back(*seg);
     }
   }
-  const std::vector<float> outline_xy = pixel_segments(region_outlines(mesh, edges, vis), f);
+  const std::vector<float> outline_xy = pixel_segments(outline_segments(mesh, edges, vis, opt), f);
   const std::vector<float> knee_xy = pixel_segments(knee_line, f);
   std::vector<float> flux_xy;
   if (opt.flux_lines_on_saturation) {

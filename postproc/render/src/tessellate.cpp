@@ -330,12 +330,16 @@ std::vector<Point> clip_above(const std::array<Point, 3>& p, const std::array<do
 }
 
 std::vector<Segment> region_outlines(const mesh::TriMesh& mesh, const EdgeTable& edges,
-                                     const std::vector<char>& keep) {
+                                     const std::vector<char>& keep, const std::vector<char>& hidden) {
   std::vector<Segment> out;
   auto kept = [&](int t) { return t >= 0 && (keep.empty() || keep[static_cast<std::size_t>(t)]); };
+  auto hide = [&](int t) {
+    return t >= 0 && !hidden.empty() && hidden[static_cast<std::size_t>(mesh.tri_region[static_cast<std::size_t>(t)])];
+  };
   for (std::size_t e = 0; e < edges.v.size(); ++e) {
     const int t0 = edges.tri[e][0], t1 = edges.tri[e][1];
     if (!kept(t0) && !kept(t1)) continue;
+    if (hide(t0) || hide(t1)) continue;
     if (t1 >= 0 && mesh.tri_region[static_cast<std::size_t>(t0)] == mesh.tri_region[static_cast<std::size_t>(t1)]) continue;
     const Point& a = mesh.nodes[edges.v[e][0]];
     const Point& b = mesh.nodes[edges.v[e][1]];

@@ -63,6 +63,13 @@ struct PlotOptions {
   /// edges <= 6 px, at least 2 per element edge). Order-1 meshes are drawn at level 1 (exact).
   int subdivision = 0;
   bool flux_lines_on_saturation = false;  ///< draw thin flux lines on the saturation map too
+  /// Extra closed outlines [m], drawn on both maps like the region outlines: parts that are not
+  /// mesh regions, e.g. the coil window moving through the band region of a sweep's fixed mesh.
+  std::vector<mesh::Polygon> outlines;
+  /// Regions (by name) whose edges are not outlined: a region that is no physical boundary,
+  /// e.g. the coil's travel band of a sweep's mesh (air-like copper everywhere but in the coil
+  /// window). std::invalid_argument for a name the mesh does not have.
+  std::vector<std::string> hidden_outlines;
 };
 
 /// Where things landed in the image. Pixel coordinates: x right, y down, pixel (i, j) covers
@@ -142,6 +149,11 @@ class Renderer {
                              const PlotOptions& options);
   SaturationImage saturation(const mesh::TriMesh& mesh, std::span<const double> psi, ElementField B_mag,
                              const std::vector<RegionSaturation>& regions, const PlotOptions& options);
+
+  /// The data window flux_density() shows for @p options on @p mesh [m]: options.window if set,
+  /// else the automatic one, laid out for a colour bar [0, options.B_max] (1 T if unset; only
+  /// the width of its tick labels matters). Throws std::invalid_argument like flux_density().
+  mesh::Box view_window(const mesh::TriMesh& mesh, const PlotOptions& options);
 
  private:
   struct Impl;

@@ -69,7 +69,8 @@ std::vector<mesh::Point> clip_above(const std::array<mesh::Point, 3>& p,
 /// boundary of the meshed domain except the symmetry axis r = 0, as polylines through the P2 edge geometry (straight pieces
 /// at parameter steps 1/8 along curved edges, one piece along straight ones).
 /// @param keep per-triangle mask (empty = all)
+/// @param hidden per-region mask (empty = none): no edge of a triangle of such a region is drawn
 std::vector<Segment> region_outlines(const mesh::TriMesh& mesh, const EdgeTable& edges,
-                                     const std::vector<char>& keep = {});
+                                     const std::vector<char>& keep = {}, const std::vector<char>& hidden = {});
 
 }  // namespace vca::render
