@@ -6,8 +6,7 @@
 #include <vca/solver/shape.hpp>
 
 #include <cmath>
-#include <map>
-#include <utility>
+#include <vector>
 
 namespace vca::postproc {
 
@@ -57,32 +56,51 @@ NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   return out;
 }
 
-// (T3.14) per region: the node's weighted sum is kept per (region, node) pair.
+// (T3.14) per region: the node's weighted sum is kept per (region, node) pair. The pairs of a
+// node are a short chain (a node touches few regions) instead of a map: the sums are added in
+// triangle order either way, so the result is the same to the last bit, without the map's
+// allocations (a few ms per call on the paper mesh, once per frame of `vca sweep --render`).
 std::vector<Eigen::Vector2d> region_recovered_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   const int nb = mesh.order == 2 ? 6 : 3;
   const std::vector<Eigen::Vector2d> eB = element_node_B(mesh, A);
-  std::map<std::pair<int, int>, std::pair<Eigen::Vector2d, double>> acc;  // (region, node) -> sum, weight
+  struct Slot {
+    int region;
+    int next;  ///< next slot of the same node, -1 at the end
+    Eigen::Vector2d sum;
+    double weight;
+  };
+  std::vector<int> head(mesh.nodes.size(), -1);
+  std::vector<Slot> slots;
+  slots.reserve(mesh.nodes.size() + mesh.nodes.size() / 4);
+  std::vector<int> slot_of(eB.size());
   int nodes[solver::max_nodes] = {};
-  std::vector<double> V(mesh.num_triangles());
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     solver::element_nodes(mesh, t, nodes);
     const auto& tv = mesh.tri[t];
     const double rbar = (mesh.nodes[static_cast<std::size_t>(tv[0])].x() + mesh.nodes[static_cast<std::size_t>(tv[1])].x() +
                          mesh.nodes[static_cast<std::size_t>(tv[2])].x()) / 3;
-    V[t] = 2 * constants::pi * std::abs(mesh.area(t)) * rbar;
+    const double V = 2 * constants::pi * std::abs(mesh.area(t)) * rbar;
+    const int region = mesh.tri_region[t];
     for (int k = 0; k < nb; ++k) {
-      auto& a = acc.try_emplace({mesh.tri_region[t], nodes[k]}, Eigen::Vector2d(0, 0), 0.0).first->second;
-      a.first += V[t] * eB[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)];
-      a.second += V[t];
+      const auto n = static_cast<std::size_t>(nodes[k]);
+      int s = head[n];
+      while (s >= 0 && slots[static_cast<std::size_t>(s)].region != region) s = slots[static_cast<std::size_t>(s)].next;
+      if (s < 0) {
+        s = static_cast<int>(slots.size());
+        slots.push_back({region, head[n], Eigen::Vector2d(0, 0), 0.0});
+        head[n] = s;
+      }
+      Slot& a = slots[static_cast<std::size_t>(s)];
+      const std::size_t i = t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k);
+      a.sum += V * eB[i];
+      a.weight += V;
+      slot_of[i] = s;
     }
   }
   std::vector<Eigen::Vector2d> out(eB.size());
-  for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
-    solver::element_nodes(mesh, t, nodes);
-    for (int k = 0; k < nb; ++k) {
-      const auto& a = acc.at({mesh.tri_region[t], nodes[k]});
-      out[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)] = a.first / a.second;
-    }
+  for (std::size_t i = 0; i < eB.size(); ++i) {
+    const Slot& a = slots[static_cast<std::size_t>(slot_of[i])];
+    out[i] = a.sum / a.weight;
   }
   return out;
 }
