@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/resource.h>
@@ -100,9 +101,9 @@ int main(int argc, char** argv) {
     const auto c = vca::mesh::load_case(case_file);
     auto run = vca::app::run_solve(c, x_mm * mm);
     d.mesh = run.mesh;
-    d.psi.assign(d.mesh.nodes.size(), 0.0);
-    for (std::size_t i = 0; i < d.psi.size(); ++i) d.psi[i] = d.mesh.nodes[i].x() * run.solution.A[static_cast<Eigen::Index>(i)];
-    B_elem = vca::app::element_flux_density(d.mesh, run.solution.A);
+    auto fields = vca::app::image_fields(d.mesh, run.solution.A);
+    d.psi = std::move(fields.psi);
+    B_elem = std::move(fields.B_abs);
     d.saturation = vca::render::saturation_regions(d.mesh, run.problem.materials);
     d.title = vca::render::plot_title(c.name, x_mm * mm, run.problem.coils.front().current);
   }

@@ -3,18 +3,16 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
-#include <cstdint>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include <fmt/format.h>
 
 #include <vca/common/error.hpp>
 #include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
+#include <vca/postproc/nodal_field.hpp>
 #include <vca/render/image.hpp>
-#include <vca/solver/field.hpp>
 
 namespace vca::app {
 
@@ -82,35 +80,13 @@ mesh::Box parse_window_mm(const std::string& text, const std::string& option) {
   return {v[0] * units::mm, v[1] * units::mm, v[2] * units::mm, v[3] * units::mm};
 }
 
-// Reference coordinates (xi, eta) of the local nodes v0 v1 v2 m01 m12 m20 (solver/shape.hpp).
-std::vector<double> element_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
-  static constexpr double ref[6][2] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0}, {0.5, 0.5}, {0, 0.5}};
-  const int per = mesh.order == 2 ? 6 : 3;
-  const std::size_t nt = mesh.num_triangles();
-  // Slot per (node, region): the sum of B_h at the node over that region's elements. Key: node
-  // id above 20 bits of region index.
-  if (mesh.regions.size() >= (std::size_t{1} << 20)) throw std::invalid_argument("render: too many regions");
-  std::unordered_map<std::uint64_t, std::size_t> slot;
-  slot.reserve(nt * static_cast<std::size_t>(per));
-  std::vector<Eigen::Vector2d> sum;
-  std::vector<int> count;
-  std::vector<std::size_t> of(nt * static_cast<std::size_t>(per));
-  for (std::size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < per; ++k) {
-      const auto id = static_cast<std::uint64_t>(k < 3 ? mesh.tri[t][k] : mesh.tri_mid[t][k - 3]);
-      const std::uint64_t key = (id << 20) | static_cast<std::uint64_t>(mesh.tri_region[t]);
-      const auto [it, added] = slot.emplace(key, sum.size());
-      if (added) {
-        sum.emplace_back(Eigen::Vector2d::Zero());
-        count.push_back(0);
-      }
-      sum[it->second] += solver::flux_density_at(mesh, A, solver::ElementPoint{t, ref[k][0], ref[k][1]});
-      ++count[it->second];
-      of[t * static_cast<std::size_t>(per) + static_cast<std::size_t>(k)] = it->second;
-    }
-  std::vector<double> B(of.size());
-  for (std::size_t i = 0; i < of.size(); ++i) B[i] = (sum[of[i]] / count[of[i]]).norm();
-  return B;
+ImageFields image_fields(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
+  ImageFields f;
+  f.psi = postproc::flux_function(mesh, A);
+  const std::vector<Eigen::Vector2d> B = postproc::region_recovered_B(mesh, A);
+  f.B_abs.resize(B.size());
+  for (std::size_t i = 0; i < B.size(); ++i) f.B_abs[i] = B[i].norm();
+  return f;
 }
 
 nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c,
@@ -118,11 +94,10 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TriMesh& m = run.mesh;
   const Eigen::VectorXd& A = run.solution.A;
-  std::vector<double> psi(m.nodes.size());
-  for (std::size_t i = 0; i < psi.size(); ++i) psi[i] = m.nodes[i].x() * A[static_cast<Eigen::Index>(i)];  // psi = r A_phi
+  const ImageFields fields = image_fields(m, A);
+  const std::vector<double>& psi = fields.psi;
+  const render::ElementField B = fields.B();
   const auto sat = render::saturation_regions(m, run.problem.materials);
-  const std::vector<double> B_elem = element_flux_density(m, A);
-  const render::ElementField B{B_elem};
 
   render::PlotOptions opt = settings.options;
   const double current = run.problem.coils.empty() ? 0.0 : run.problem.coils.front().current;
@@ -171,7 +146,7 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   nlohmann::ordered_json files = {prefix + "flux_density.png", prefix + "saturation.png"};
   if (mi) files.push_back(prefix + "flux_density_mirror.png");
   j["files"] = files;
-  j["B_recovery"] = "per element node: mean of B_h at the node over the elements of the same region";
+  j["B_recovery"] = kBRecovery;
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.write_text(prefix + "render.json", j.dump(2) + "\n");
   return j;

@@ -29,12 +29,20 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
 /// "r0,r1,z0,z1" in mm -> Box [m]; InputError naming @p option otherwise.
 mesh::Box parse_window_mm(const std::string& text, const std::string& option);
 
-/// |B| for the images [T] per element node (render::ElementField layout): at node k of element t
-/// the magnitude of the mean of B_h (solver::flux_density_at at that node) over the elements
-/// of t's region around the node. Continuous inside a region, discontinuous across regions (B_t
-/// jumps by mu_r at iron surfaces; averaging across would blur iron and air over one element).
-/// Interim until the post-processor's recovery is available (then pass that instead).
-std::vector<double> element_flux_density(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
+/// The fields the images draw, from the solution @p A on @p mesh (T3.14, T4.5): the flux
+/// function psi = r A_phi per node (postproc::flux_function) and |B| per element node recovered
+/// region by region (postproc::region_recovered_B: continuous inside a region, jumping across
+/// regions, as B_t does at iron surfaces), in render::ElementField's layout.
+struct ImageFields {
+  std::vector<double> psi;    ///< [Wb/rad] per node
+  std::vector<double> B_abs;  ///< [T] per element node (t * nb + k)
+  render::ElementField B() const { return {B_abs}; }
+};
+ImageFields image_fields(const mesh::TriMesh& mesh, const Eigen::VectorXd& A);
+/// How image_fields() recovers |B| (the "B_recovery" of render.json and frames.json).
+inline constexpr const char* kBRecovery =
+    "per element node: volume-weighted mean of B_h at the node over the elements of the same region "
+    "(postproc::region_recovered_B, T3.14)";
 
 /// Render the solve @p run and write `<prefix>flux_density.png`, `<prefix>saturation.png`,
 /// `<prefix>flux_density_mirror.png` (if settings.mirror_image) and `<prefix>render.json`.
