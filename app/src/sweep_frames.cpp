@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -55,7 +56,9 @@ CoilOutline coil_outline(const mesh::Case& c, const postproc::SweepResult& r, do
 
 // Two passes over the frames: the ranges of every frame (SeriesScale), then the images. The
 // recovery of |B| is redone in the second pass rather than kept: three numbers per triangle
-// instead of a full field per frame.
+// instead of a full field per frame. One Renderer (OSMesa context) on this thread; the PNG of
+// frame i is encoded and written on a second thread while frame i + 1 is drawn (the files are
+// the same either way).
 nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& prefix, const mesh::Case& c,
                                           const postproc::SweepResult& r, const RenderSettings& settings) {
   const auto t_start = Clock::now();
@@ -84,6 +87,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   double cbar_hi = 0, flux_per_line = 0;
   render::PlotFrame frame0;
+  std::future<void> png;  // the previous frame's PNG (declared after what it captures)
   for (std::size_t i = 0; i < n; ++i) {
     const postproc::SweepRow& row = r.rows[i];
     auto t0 = Clock::now();
@@ -98,11 +102,15 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
       o.hidden_outlines.push_back(co.band);
     }
     t0 = Clock::now();
-    const render::FluxDensityImage img = renderer.flux_density(m, f.psi, f.B(), o);
+    render::FluxDensityImage img = renderer.flux_density(m, f.psi, f.B(), o);
     t_render += since(t0);
-    t0 = Clock::now();
-    out.write(dir + file_name(i), [&](std::ostream& s) { render::write_png(img.image, s); });
-    t_png += since(t0);
+    // PNG encoding (as long as the drawing) on the second core while the next frame is drawn.
+    if (png.valid()) png.get();  // one frame in flight; rethrows a failed write
+    png = std::async(std::launch::async, [&out, &t_png, name = dir + file_name(i), image = std::move(img.image)] {
+      const auto tp = Clock::now();
+      out.write(name, [&](std::ostream& s) { render::write_png(image, s); });
+      t_png += since(tp);
+    });
     if (i == 0) frame0 = img.frame;
     cbar_hi = img.frame.cbar_hi;
     flux_per_line = 2 * std::numbers::pi * img.dpsi;
@@ -119,6 +127,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
     list.push_back(std::move(e));
     progress.tick();
   }
+  if (png.valid()) png.get();
   progress.done();
 
   const auto& w = frame0.window;
