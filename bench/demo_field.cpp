@@ -105,25 +105,8 @@ Eigen::Vector2d SheetSolenoid::B(double r, double z) const {
 }
 
 mesh::TriMesh tensor_mesh(const std::vector<double>& r, const std::vector<double>& z) {
-  mesh::TriMesh m;
-  const int nr = static_cast<int>(r.size()) - 1, nz = static_cast<int>(z.size()) - 1;
-  auto id = [&](int i, int j) { return j * (nr + 1) + i; };
-  for (int j = 0; j <= nz; ++j)
-    for (int i = 0; i <= nr; ++i) m.nodes.emplace_back(r[i], z[j]);
-  m.num_vertices = m.nodes.size();
-  for (int j = 0; j < nz; ++j)
-    for (int i = 0; i < nr; ++i) {
-      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if ((i + j) % 2 == 0) {
-        m.tri.push_back({a, b, c});
-        m.tri.push_back({a, c, d});
-      } else {
-        m.tri.push_back({a, b, d});
-        m.tri.push_back({b, c, d});
-      }
-    }
-  m.tri_region.assign(m.tri.size(), 0);
-  m.regions.push_back({"air", "air", mesh::RegionKind::Background});
+  mesh::TriMesh m = mesh::tensor_product_mesh(r, z, "air", "air");
+  m.regions[0].kind = mesh::RegionKind::Background;
   return m;
 }
 
