@@ -61,10 +61,25 @@ class Integrator {
     int events_here = 0;
     const double rtol = model_.params().sim.rtol;
     const double h_floor = 1e-14 * std::max(1.0, std::abs(t1));
-    // The command jumps at t0: start with the first step that was accepted after the previous
-    // jump (the transient that follows is similar), not with the step the last one ended with.
-    if (h_first_ > 0) h_ = h_first_;
-    bool first = true;
+    // Restart policy at the sample instant t0 (docs/theory.md (T6.22)):
+    //  - the held command is bit-for-bit the previous one (e.g. saturated at +-u_max): the
+    //    right-hand side is the same function on both sides of t0, there is no discontinuity,
+    //    and the step-size sequence simply continues;
+    //  - it jumped by dV: the first step is predicted from the first step after the previous
+    //    jump (h_ref, accepted with error norm err_ref after a jump dV_ref). The transient a jump
+    //    excites is linear in dV and the error estimate is O(h^4), so err(h) ~ err_ref
+    //    (dV/dV_ref) (h/h_ref)^4 and h = 0.9 h_ref (err_ref dV/dV_ref)^(-1/4) aims at err = 0.66,
+    //    never above the step the smooth solution allowed before t0.
+    const double V = model_.command();
+    const bool jump = !(V == V_held_);
+    const double dV = std::abs(V - V_held_);
+    if (jump && dV_ref_ > 0) {
+      const double e = std::max(err_ref_, 1e-12) * dV / dV_ref_;
+      h_ = std::min(h_, 0.9 * h_ref_ * std::pow(e, -0.25));
+    }
+    V_held_ = V;
+    bool first = jump && std::isfinite(dV);
+    if (jump) first_step_ = true;
     while (t < t1) {
       double h = std::min(h_, t1 - t);
       if (t1 - (t + h) < 1e-3 * h) h = t1 - t;  // no sliver steps before the sample instant
@@ -127,10 +142,16 @@ class Integrator {
       }
       y = y1;
       accept(t_new, y, t_new - t);
-      if (first) h_first_ = std::min(h_taken * (rejected ? 1.0 : 2.0), model_.params().ctrl.Ts);
+      if (first) h_ref_ = h_taken, err_ref_ = err, dV_ref_ = dV;
       first = false;
       t = t_new;
       h_ = next_step(h_taken, err, rejected);
+      if (!first_step_ && !rejected && h_prev_ > 0 && err > 0) {
+        const double gus = 0.9 * h_taken * (h_taken / h_prev_) *
+                           std::pow(std::max(err_prev_, 1e-2) / (err * err), 0.25);
+        h_ = std::max(h_, std::min(gus, 6.0 * h_taken));
+      }
+      h_prev_ = h_taken, err_prev_ = std::max(err, 1e-2), first_step_ = false;
       h_ = std::min(h_, model_.params().ctrl.Ts);
     }
   }
@@ -177,7 +198,10 @@ class Integrator {
   Stepper stepper_;
   State atol_;
   double h_;
-  double h_first_ = 0;
+  double V_held_ = std::numeric_limits<double>::quiet_NaN();  // command of the last interval
+  double h_prev_ = 0, err_prev_ = 0;
+  bool first_step_ = true;
+  double h_ref_ = 0, err_ref_ = 0, dV_ref_ = 0;  // first step after the last jump (see advance)
 };
 
 StopMode initial_mode(const ActuatorModel& m, const State& y) {

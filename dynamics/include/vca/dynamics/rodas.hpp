@@ -38,6 +38,7 @@ class SmallLU {
       perm_[k] = p;
       if (p != k) lu_.row(k).swap(lu_.row(p));
       const double inv = 1.0 / lu_(k, k);
+      inv_diag_[k] = inv;
       for (int i = k + 1; i < n; ++i) {
         const double l = lu_(i, k) * inv;
         lu_(i, k) = l;
@@ -52,13 +53,14 @@ class SmallLU {
       for (int j = 0; j < i; ++j) b[i] -= lu_(i, j) * b[j];
     for (int i = n - 1; i >= 0; --i) {
       for (int j = i + 1; j < n; ++j) b[i] -= lu_(i, j) * b[j];
-      b[i] /= lu_(i, i);
+      b[i] *= inv_diag_[i];  // a multiplication: a chain of n divisions is the solve's bottleneck
     }
     return b;
   }
 
  private:
   M lu_;
+  double inv_diag_[n] = {};  // 1 / U(k, k)
   int perm_[n] = {};
 };
 
@@ -81,6 +83,7 @@ class Rodas {
     y0_ = y;
     if (!same_point) sys.jacobian(t, y, f0, J_, ft_);
     ighm_ = 1.0 / (gamma * h);
+    gh_ = gamma * h;
     Eigen::Matrix<double, ND, ND> A = -J_.template topLeftCorner<ND, ND>();
     A.diagonal().array() += ighm_;
     lu_.factor(A);
@@ -118,8 +121,8 @@ class Rodas {
     k.template head<ND>() = lu_.solve(r.template head<ND>());
     if constexpr (NQ > 0)
       k.template tail<NQ>() = (r.template tail<NQ>() +
-                               J_.template bottomLeftCorner<NQ, ND>() * k.template head<ND>()) /
-                              ighm_;
+                               J_.template bottomLeftCorner<NQ, ND>() * k.template head<ND>()) *
+                              gh_;
     return k;
   }
 
@@ -171,7 +174,7 @@ class Rodas {
   double t_ = 0, h_ = 0;
   Vec y0_, y1_, err_, k1_, k2_, k3_, k4_, k5_, q1_, q2_, tmp_, f_, ft_;
   Mat J_;
-  double ighm_ = 0;
+  double ighm_ = 0, gh_ = 0;  // 1/(gamma h), gamma h
   SmallLU<ND> lu_;
 };
 
