@@ -9,7 +9,7 @@
 namespace vca::dynamics {
 
 ActuatorModel::ActuatorModel(const DynamicsParams& p, const ActuatorTables& tables)
-    : p_(p), tables_(tables) {
+    : p_(p), tables_(tables), same_nodes_(tables.K_of_x.x() == tables.L_of_x.x()) {
   // Typical magnitudes: volts, amperes, the stroke, 1 m/s, 1 K, and the energy of a 2 s step.
   scale_ << 1.0, 1.0, 1.0, 0.065, 1.0, 1.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0;
 }
@@ -27,8 +27,13 @@ State ActuatorModel::initial_state() const {
 void ActuatorModel::table_values(double x, double& K, double& L, double& dLdx) const {
   if (x != memo_x_) {
     double dK = 0;
-    tables_.K_of_x.eval(x, memo_K_, dK);
-    tables_.L_of_x.eval(x, memo_L_, memo_dLdx_);
+    if (same_nodes_) {
+      Pchip::eval_pair(tables_.K_of_x, tables_.L_of_x, x, memo_K_, dK, memo_L_, memo_dLdx_,
+                        memo_interval_);
+    } else {
+      tables_.K_of_x.eval(x, memo_K_, dK);
+      tables_.L_of_x.eval(x, memo_L_, memo_dLdx_);
+    }
     memo_x_ = x;
   }
   K = memo_K_;
@@ -39,7 +44,7 @@ void ActuatorModel::table_values(double x, double& K, double& L, double& dLdx) c
 double ActuatorModel::heat_flow(double T, double x) const {
   if (!p_.thermal.enabled) return 0.0;
   if (T != memo_T_) {
-    memo_h_ = convection_coefficient(p_.thermal, T);
+    memo_h_ = convection_coefficient(p_.thermal, T, convection_memo_);
     memo_T_ = T;
   }
   const double A = constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
@@ -123,9 +128,8 @@ void ActuatorModel::jacobian_fd(double t, const State& y, const State& f0,
   fd_jacobian<kStates>(*this, t, y, f0, J, ft, scale_, kDynamicStates, !p_.load.time_varying());
 }
 
-// Analytic Jacobian of (T6.3)-(T6.16) (derivation in docs/theory.md section 6.7). Only dq/dT of
-// the convection correlation is differenced (central, dT = 1e-4 K: the correlation is smooth and
-// O(dT^2) = 1e-8 relative). The time derivative (load tables only) is differenced.
+// Analytic Jacobian of (T6.3)-(T6.16) (derivation in docs/theory.md section 6.7), including
+// dq/dT of the convection correlation. The time derivative (load tables only) is differenced.
 void ActuatorModel::jacobian(double t, const State& y, const State& f0,
                              Eigen::Matrix<double, kStates, kStates>& J, State& ft) const {
   using namespace idx;
@@ -193,17 +197,14 @@ void ActuatorModel::jacobian(double t, const State& y, const State& f0,
   // Thermal: f_T = (R I^2 - q(T, x)) / C_T.
   double dq_dT = 0, dq_dx = 0;
   if (p_.thermal.enabled) {
-    // q = h(T) A(x) (T - T_inf): dq/dT = A (h + (T - T_inf) dh/dT), dh/dT by a central
-    // difference (dT = 1e-3 K; h varies on the scale of kelvins: relative error ~1e-7). Written
-    // this way the derivative stays right at T = T_inf, where h ~ |T - T_inf|^(1/6) has an
-    // infinite slope but (T - T_inf) dh/dT -> 0.
-    const double h = convection_coefficient(p_.thermal, T);
-    const double dT = 1e-3;
-    const double dh = (convection_coefficient(p_.thermal, T + dT) -
-                       convection_coefficient(p_.thermal, T - dT)) / (2 * dT);
+    // q = h(T) A(x) (T - T_inf): dq/dT = A (h + (T - T_inf) dh/dT), (T - T_inf) dh/dT
+    // analytic (thermal.cpp). Written this way the derivative stays right at T = T_inf, where
+    // h ~ |T - T_inf|^(1/6) has an infinite slope but (T - T_inf) dh/dT -> 0.
+    double DT_dh = 0;
+    const double h = convection_coefficient(p_.thermal, T, DT_dh);
     const double A = constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
     const double DT = T - p_.thermal.T_inf;
-    dq_dT = A * (h + DT * dh);
+    dq_dT = A * (h + DT_dh);
     if (x + p_.thermal.x_offset > 0) dq_dx = h * constants::pi * p_.thermal.D * DT;
     J(idx::T, idx::I) = 2 * R * I / p_.thermal.C_T;
     J(idx::T, idx::T) = (dR * I * I - dq_dT) / p_.thermal.C_T;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace vca::dynamics {
 
@@ -93,6 +94,31 @@ void Pchip::eval(double x, double& y, double& dydx) const {
   const double dh00 = (6 * t2 - 6 * t) / h, dh10 = 3 * t2 - 4 * t + 1;
   const double dh01 = (-6 * t2 + 6 * t) / h, dh11 = 3 * t2 - 2 * t;
   dydx = dh00 * y_[k] + dh10 * d_[k] + dh01 * y_[k + 1] + dh11 * d_[k + 1];
+}
+
+void Pchip::eval_pair(const Pchip& a, const Pchip& b, double x, double& ya, double& da, double& yb,
+                      double& db, std::size_t& hint) {
+  if (x < a.x_.front() || x > a.x_.back()) {
+    a.eval(x, ya, da);
+    b.eval(x, yb, db);
+    return;
+  }
+  // interval() returns the k with x_k <= x < x_{k+1} (x <= x_n in the last interval).
+  const std::size_t last = a.x_.size() - 2;
+  const bool hit = hint <= last && x >= a.x_[hint] && (x < a.x_[hint + 1] || hint == last);
+  const std::size_t k = hit ? hint : a.interval(x);
+  hint = k;
+  const double h = a.x_[k + 1] - a.x_[k];
+  const double t = (x - a.x_[k]) / h;
+  const double t2 = t * t, t3 = t2 * t;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t;
+  const double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+  const double dh00 = (6 * t2 - 6 * t) / h, dh10 = 3 * t2 - 4 * t + 1;
+  const double dh01 = (-6 * t2 + 6 * t) / h, dh11 = 3 * t2 - 2 * t;
+  for (const auto& [p, y, d] : {std::tie(a, ya, da), std::tie(b, yb, db)}) {
+    y = h00 * p.y_[k] + h10 * h * p.d_[k] + h01 * p.y_[k + 1] + h11 * h * p.d_[k + 1];
+    d = dh00 * p.y_[k] + dh10 * p.d_[k] + dh01 * p.y_[k + 1] + dh11 * p.d_[k + 1];
+  }
 }
 
 void Pchip::eval2(double x, double& y, double& dydx, double& d2ydx2) const {

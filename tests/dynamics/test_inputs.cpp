@@ -115,6 +115,27 @@ TEST(Pchip, LinearExactMonotoneAndC1) {
   }
 }
 
+// eval_pair (one interval search for K and L, with the previous interval as a hint) gives the
+// same bits as two eval() calls, for any hint, at nodes, between them, at and beyond the ends.
+TEST(Pchip, PairEvaluationIsBitIdentical) {
+  Pchip a({0, 1, 2, 3.5, 4}, {0, 0.1, 0.9, 1.0, 1.0}), b({0, 1, 2, 3.5, 4}, {2, -1, 3, 5, 4});
+  std::size_t hint = 0;
+  for (double x : {-0.5, 0.0, 0.3, 1.0, 0.999999, 2.0, 3.7, 3.5, 4.0, 0.2, 4.5, 2.5}) {
+    for (std::size_t h0 : {hint, std::size_t{0}, std::size_t{3}, std::size_t{99}}) {
+      double ya, da, yb, db, ra, rda, rb, rdb;
+      std::size_t h = h0;
+      Pchip::eval_pair(a, b, x, ya, da, yb, db, h);
+      a.eval(x, ra, rda);
+      b.eval(x, rb, rdb);
+      EXPECT_EQ(ya, ra) << x;
+      EXPECT_EQ(da, rda) << x;
+      EXPECT_EQ(yb, rb) << x;
+      EXPECT_EQ(db, rdb) << x;
+      hint = h;
+    }
+  }
+}
+
 // First-order step y = 1 - exp(-t/tau): rise time tau ln 9, settling (2 %) tau ln 50, no overshoot.
 TEST(Metrics, FirstOrderStepClosedForm) {
   const double tau = 0.1;

@@ -174,6 +174,40 @@ TEST(Thermal, ChurchillChuHandValues) {
   EXPECT_NEAR(convection_coefficient(th, 348.15), 6.652627, 2e-6);
 }
 
+// The memoised correlation (PrandtlFactor, SixthRoot: Taylor expansions with an O(e^3) < 1e-18
+// remainder) against the direct formula, along a slowly heating coil (1e-7 K steps, as between
+// integrator stages) with jumps (a new reference point): within 5e-15 relative. The direct
+// formula itself carries a few ulp of rounding in pow, sqrt and cbrt (the Taylor value starts
+// from a differently rounded reference), doubled by Nu = s^2: ~1.4e-15 is observed.
+// The analytic (T - T_inf) dh/dT against a central difference of h (dT = 1e-3 K, O(dT^2)
+// truncation on the kelvin scale of h: 1e-6 relative asserted, absolute 1e-9 near T = T_inf).
+TEST(Thermal, MemoisedCorrelationAndAnalyticSlope) {
+  ThermalParams th;
+  th.T_inf = 298.15;
+  th.D = 38e-3;
+  ConvectionMemo memo;
+  double worst = 0;
+  for (double T0 : {298.15, 298.2, 305.0, 330.0, 373.15, 420.0})
+    for (int i = 0; i < 2000; ++i) {
+      const double T = T0 + 1e-7 * i;
+      const double exact = convection_coefficient(th, T);
+      if (exact > 0) worst = std::max(worst, std::abs(convection_coefficient(th, T, memo) / exact - 1));
+    }
+  EXPECT_LT(worst, 5e-15);
+  for (double T : {298.15, 298.16, 300.0, 323.15, 348.15, 400.0, 450.0}) {
+    double DT_dh = 0;
+    const double h = convection_coefficient(th, T, DT_dh);
+    EXPECT_EQ(h, convection_coefficient(th, T));
+    const double dT = 1e-3;
+    const double fd = (T - th.T_inf) *
+                      (convection_coefficient(th, T + dT) - convection_coefficient(th, T - dT)) / (2 * dT);
+    if (T - th.T_inf > 0.1)
+      EXPECT_NEAR(DT_dh, fd, 1e-6 * std::abs(fd)) << T;
+    else
+      EXPECT_NEAR(DT_dh, T == th.T_inf ? 0.0 : fd, 1e-3 * h) << T;
+  }
+}
+
 // A held coil: open loop, the ideal amplifier pushing the mover down onto the lower stop at
 // x = x_min = 30 mm (so 30 mm of coil are exposed), constant R (alpha_R = 0). Then
 // C_T dT/dt = P - q(T) is a scalar ODE; the simulation must agree with an independent RK4

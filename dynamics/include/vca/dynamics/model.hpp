@@ -82,10 +82,13 @@ class ActuatorModel {
 
   const DynamicsParams& p_;
   const ActuatorTables& tables_;
+  bool same_nodes_;  // K and L on the same abscissae: one interval search for both
   // Single-entry caches (one model per simulation, used by one thread).
   mutable double memo_x_ = std::numeric_limits<double>::quiet_NaN(), memo_K_ = 0, memo_L_ = 0,
                  memo_dLdx_ = 0;
   mutable double memo_T_ = std::numeric_limits<double>::quiet_NaN(), memo_h_ = 0;
+  mutable ConvectionMemo convection_memo_;
+  mutable std::size_t memo_interval_ = 0;  // table interval of the last look-up (a hint)
   double V_cmd_ = 0;
   StopMode mode_ = StopMode::Free;
   State scale_;

@@ -9,6 +9,7 @@
 // FEA values stays monotone: no spurious force bumps that a natural cubic spline would add near
 // the stroke ends), and its derivative dL/dx (needed by the energy-consistent EMF) exists
 // everywhere. Outside [x_0, x_n] the end value is held (the end stops keep x inside anyway).
+#include <cstddef>
 #include <vector>
 
 namespace vca::dynamics {
@@ -25,6 +26,12 @@ class Pchip {
   void eval(double x, double& y, double& dydx) const;
   /// Value, first and second derivative (the second is piecewise linear, discontinuous at nodes).
   void eval2(double x, double& y, double& dydx, double& d2ydx2) const;
+  /// eval() of two interpolants on the same nodes (a.x() == b.x(), the caller's precondition)
+  /// with one interval search and one set of basis functions; bit-identical to two eval() calls.
+  /// @p hint: the interval of the previous call (updated; consecutive calls are close, so the
+  /// search is usually two comparisons; the interval found is the same either way).
+  static void eval_pair(const Pchip& a, const Pchip& b, double x, double& ya, double& da,
+                        double& yb, double& db, std::size_t& hint);
   double derivative(double x) const;
   double min_value() const;
   double max_value() const;

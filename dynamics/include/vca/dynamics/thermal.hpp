@@ -45,7 +45,45 @@ double coil_resistance(const ThermalParams& p, double T_c);
 /// Heat flow from the coil to the air [W] at coil temperature @p T_c [K] and position @p x [m]:
 /// q = h(T_c) A(x) (T_c - T_inf). Continuous and C^1 in T_c (q ~ |dT|^(7/6) sign(dT) near 0).
 double convective_heat(const ThermalParams& p, double T_c, double x);
+/// The Prandtl-number factor of the Churchill-Chu correlation (31),
+/// den(Pr) = (1 + (0.559/Pr)^(9/16))^(8/27), without its two pow() calls on nearly every call:
+/// exact at a reference Pr_0 and a second-order Taylor expansion in d = Pr - Pr_0 while
+/// |d| <= 1e-6 Pr_0 (the remainder is O((d/Pr)^3) < 1e-18 relative, below the rounding of the
+/// exact formula); farther away Pr_0 moves to Pr. Pr follows the film temperature, which changes
+/// by far less than that over an integration step, so pow() runs about once per 0.01 K of coil
+/// temperature. Deterministic (the result depends on the call sequence only below 1 ulp).
+class PrandtlFactor {
+ public:
+  double operator()(double Pr);
+
+ private:
+  double Pr0_ = -1, den0_ = 0, g1_ = 0, g2_ = 0;  // den, (ln den)', ((ln den)')^2 + (ln den)''
+};
+
+/// Ra^(1/6) of (31) the same way: exact (cbrt(sqrt(Ra))) at Ra_0, and
+/// r_0 (1 + e/6 - (5/72) e^2), e = (Ra - Ra_0)/Ra_0, while |e| <= 1e-6 (remainder
+/// (55/1296) e^3 < 1e-19 relative); Ra = 0 is always exact.
+class SixthRoot {
+ public:
+  double operator()(double Ra);
+
+ private:
+  double Ra0_ = -1, r0_ = 0;
+};
+
+/// The two memoised factors of one convection correlation (one per simulation: not shared).
+struct ConvectionMemo {
+  PrandtlFactor den;
+  SixthRoot root;
+};
+
 /// Convection coefficient h [W/(m^2 K)] (32).
 double convection_coefficient(const ThermalParams& p, double T_c);
+/// The same with den(Pr) and Ra^(1/6) from @p memo (equal to the above within 1 ulp).
+double convection_coefficient(const ThermalParams& p, double T_c, ConvectionMemo& memo);
+/// The same h [W/(m^2 K)] (bit for bit) and, in @p DT_dh_dT, (T_c - T_inf) dh/dT_c [W/(m^2 K)]
+/// differentiated analytically through (28)-(32) and the table interpolation (finite at
+/// T_c = T_inf, where dh/dT itself is infinite).
+double convection_coefficient(const ThermalParams& p, double T_c, double& DT_dh_dT);
 
 }  // namespace vca::dynamics
