@@ -1,7 +1,5 @@
 #include <vca/mesh/region_measure.hpp>
 
-#include <numbers>
-
 namespace vca::mesh {
 
 std::vector<RegionMeasure> measure_regions(const TriMesh& mesh) {
@@ -11,7 +9,7 @@ std::vector<RegionMeasure> measure_regions(const TriMesh& mesh) {
     const double a = mesh.area(t);
     m.triangles += 1;
     m.area += a;
-    m.volume += 2 * std::numbers::pi * a * mesh.centroid(t).x();
+    m.volume += mesh.volume(t);
   }
   return out;
 }

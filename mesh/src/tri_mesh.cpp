@@ -14,6 +14,8 @@ double TriMesh::area(std::size_t t) const {
   return 0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y()));
 }
 
+double TriMesh::volume(std::size_t t) const { return 2 * std::numbers::pi * std::abs(area(t)) * centroid(t).x(); }
+
 Point TriMesh::centroid(std::size_t t) const {
   return (nodes[tri[t][0]] + nodes[tri[t][1]] + nodes[tri[t][2]]) / 3.0;
 }

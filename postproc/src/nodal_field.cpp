@@ -1,6 +1,5 @@
 #include <vca/postproc/nodal_field.hpp>
 
-#include <vca/common/constants.hpp>
 #include <vca/solver/element_geometry.hpp>
 #include <vca/solver/field.hpp>
 #include <vca/solver/shape.hpp>
@@ -35,11 +34,7 @@ NodalB recover_nodal_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   int nodes[solver::max_nodes] = {};
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     solver::element_nodes(mesh, t, nodes);
-    // V_e = 2 pi A_e (r0 + r1 + r2) / 3 for the straight vertex triangle (T1.1).
-    const auto& tv = mesh.tri[t];
-    const double rbar = (mesh.nodes[static_cast<std::size_t>(tv[0])].x() + mesh.nodes[static_cast<std::size_t>(tv[1])].x() +
-                         mesh.nodes[static_cast<std::size_t>(tv[2])].x()) / 3;
-    const double V = 2 * constants::pi * std::abs(mesh.area(t)) * rbar;
+    const double V = mesh.volume(t);  // V_e of the straight vertex triangle (T1.1)
     for (int k = 0; k < nb; ++k) {
       const auto n = static_cast<std::size_t>(nodes[k]);
       sum[n] += V * eB[t * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k)];
@@ -76,10 +71,7 @@ std::vector<Eigen::Vector2d> region_recovered_B(const mesh::TriMesh& mesh, const
   int nodes[solver::max_nodes] = {};
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     solver::element_nodes(mesh, t, nodes);
-    const auto& tv = mesh.tri[t];
-    const double rbar = (mesh.nodes[static_cast<std::size_t>(tv[0])].x() + mesh.nodes[static_cast<std::size_t>(tv[1])].x() +
-                         mesh.nodes[static_cast<std::size_t>(tv[2])].x()) / 3;
-    const double V = 2 * constants::pi * std::abs(mesh.area(t)) * rbar;
+    const double V = mesh.volume(t);
     const int region = mesh.tri_region[t];
     for (int k = 0; k < nb; ++k) {
       const auto n = static_cast<std::size_t>(nodes[k]);

@@ -50,6 +50,8 @@ struct TriMesh {
   }
   double area(std::size_t t) const;    ///< [m^2], positive for CCW
   Point centroid(std::size_t t) const;
+  /// 2 pi int r dA of the vertex triangle [m^3]: 2 pi |area| r_centroid (Pappus, T1.1).
+  double volume(std::size_t t) const;
 };
 
 /// Add edge mid-nodes (order 2) to an order-1 mesh; straight-sided elements.
