@@ -1,6 +1,6 @@
 # vca: axisymmetric magnetostatic FEA and design verification for cylindrical voice-coil actuators.
 # Modules are built in dependency order; each folder declares its own library target:
-#   common <- mesh <- solver <- postproc <- {design, dynamics} <- app
+#   common <- mesh <- solver <- postproc <- {design, dynamics} <- casefile <- app
 cmake_minimum_required(VERSION 3.20)
 
 # CGAL is very slow without optimisation (NOTES-deps.md): default to Release before find_package.
@@ -39,6 +39,7 @@ add_subdirectory(solver)
 add_subdirectory(postproc)
 add_subdirectory(design)
 add_subdirectory(dynamics)
+add_subdirectory(casefile)
 add_subdirectory(app)
 
 if(VCA_BUILD_TESTS)

@@ -13,7 +13,7 @@ function(vca_add_bench name)
   vca_set_warnings(${name})
 endfunction()
 
-vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
+vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh vca::casefile)
 
 # Solver (issue 3): the timed nonlinear solve of the paper case (plain driver: phases, DOFs,
 # Newton iterations, memory) and the mesh refinement study behind the CVCA mesh defaults.
@@ -21,7 +21,7 @@ vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh)
 #   ./build/bench/solve_study conforming|band ORDER x_mm,... scale...
 foreach(b bench_solve solve_study)
   add_executable(${b} ${b}.cpp)
-  target_link_libraries(${b} PRIVATE vca::solver)
+  target_link_libraries(${b} PRIVATE vca::solver vca::casefile)
   target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vca_set_warnings(${b})
 endforeach()
@@ -49,7 +49,7 @@ vca_set_warnings(bench_render)
 #   ./build/bench/sweep_study band|conforming "x_mm,..." SCALE [stress_band_mm]
 foreach(b bench_sweep sweep_study)
   add_executable(${b} ${b}.cpp)
-  target_link_libraries(${b} PRIVATE vca::postproc)
+  target_link_libraries(${b} PRIVATE vca::postproc vca::casefile)
   target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vca_set_warnings(${b})
 endforeach()

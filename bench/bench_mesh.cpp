@@ -2,15 +2,15 @@
 // under 0.3 s). Counters: triangles and nodes of the mesh.
 #include <benchmark/benchmark.h>
 
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 
 namespace {
 
 void BM_MeshPaperCase(benchmark::State& state) {
-  const auto c = vca::mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  const auto c = vca::casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   const auto model = state.range(0) == 0 ? vca::mesh::CoilModel::Conforming : vca::mesh::CoilModel::Band;
-  const auto pb = c.problem_at(0.0, model);
+  const auto pb = c.model.problem_at(0.0, model);
   vca::mesh::MeshStats st;
   for (auto _ : state) {
     auto m = vca::mesh::generate_mesh(pb, &st);
@@ -24,7 +24,7 @@ BENCHMARK(BM_MeshPaperCase)->Arg(0)->Arg(1)->ArgNames({"band"})->Unit(benchmark:
 
 void BM_LoadCase(benchmark::State& state) {
   for (auto _ : state) {
-    auto c = vca::mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+    auto c = vca::casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
     benchmark::DoNotOptimize(c.sweep.x.data());
   }
 }

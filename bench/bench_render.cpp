@@ -17,7 +17,7 @@
 #include <sys/resource.h>
 
 #include <vca/common/log.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/common/units.hpp>
 #include <vca/render/image.hpp>
@@ -82,30 +82,30 @@ int main(int argc, char** argv) {
   if (h_mm > 0) {
     d = vca::demo::cvca_demo(h_mm * mm, x_mm * mm);
   } else {
-    const auto c = vca::mesh::load_case(case_file);
-    if (!c.cvca) {
+    const auto c = vca::casefile::load_case(case_file);
+    if (!c.model.cvca) {
       std::fprintf(stderr, "%s is not a [cvca] case\n", case_file.c_str());
       return 2;
     }
-    auto pb = c.problem_at(x_mm * mm);
+    auto pb = c.model.problem_at(x_mm * mm);
     if (mesh_mm > 0) {  // finer than the case's own mesh: global size and every region size
       pb.mesh.size = mesh_mm * mm;
       for (auto& [name, size] : pb.mesh.region_size) size = std::min(size, mesh_mm * mm);
     }
-    d = vca::demo::cvca_demo_on(vca::mesh::generate_mesh(pb), *c.cvca, x_mm * mm, c.cvca->core_material, c.name);
+    d = vca::demo::cvca_demo_on(vca::mesh::generate_mesh(pb), *c.model.cvca, x_mm * mm, c.model.cvca->core_material, c.model.name);
   }
   // --solve: the real solution of the case (vca_cli's run_solve) and its per-region recovered |B|
   // as an ElementField, as `vca render` draws it.
   std::vector<double> B_elem;
   if (solve) {
-    const auto c = vca::mesh::load_case(case_file);
+    const auto c = vca::casefile::load_case(case_file);
     auto run = vca::app::run_solve(c, x_mm * mm);
     d.mesh = run.mesh;
     auto fields = vca::app::image_fields(d.mesh, run.solution.A);
     d.psi = std::move(fields.psi);
     B_elem = std::move(fields.B_abs);
     d.saturation = vca::render::saturation_regions(d.mesh, run.problem.materials);
-    d.title = vca::render::plot_title(c.name, x_mm * mm, run.problem.coils.front().current);
+    d.title = vca::render::plot_title(c.model.name, x_mm * mm, run.problem.coils.front().current);
   }
   if (knee > 0)
     for (auto& r : d.saturation) r.knee = knee;

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/solver/blas_info.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
@@ -46,8 +46,8 @@ double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
   const double x = (argc > 2 ? std::atof(argv[2]) : 0.0) * units::mm;
-  const auto c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  auto opts = solver::parse_solver_options(c);
+  const auto c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  auto opts = c.solver;
   if (argc > 3) {
     const std::string f = argv[3];
     opts.factorization = f == "simplicial"   ? solver::FactorMethod::Simplicial
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                                              : solver::FactorMethod::Auto;
   }
   const double scale = argc > 4 ? std::atof(argv[4]) : 1.0;
-  mesh::Problem pb = c.problem_at(x);
+  mesh::Problem pb = c.model.problem_at(x);
   pb.mesh.size *= scale;
   pb.mesh.max_size *= scale;
   for (auto& [k, v] : pb.mesh.region_size) v *= scale;
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   // Re-solves on a fixed band mesh (what a sweep does, issue 4): the coil window moves by 0.5 mm,
   // set_sources() keeps geometry, pattern and symbolic analysis; warm start from the last A.
   {
-    mesh::Problem band = c.problem_at(0.0, mesh::CoilModel::Band);
+    mesh::Problem band = c.model.problem_at(0.0, mesh::CoilModel::Band);
     band.mesh = pb.mesh;
     const mesh::TriMesh mb = mesh::generate_mesh(band);
     solver::MagnetostaticSolver sv(band, mb, opts);
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
     double t_total = 0, t_factor = 0;
     for (int k = 1; k <= n; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      sv.set_sources(c.problem_at(0.5e-3 * k, mesh::CoilModel::Band));
+      sv.set_sources(c.model.problem_at(0.5e-3 * k, mesh::CoilModel::Band));
       prev = sv.solve(&prev);
       t_total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       t_factor += sv.timings().factorization;

@@ -11,7 +11,7 @@
 
 #include <sys/resource.h>
 
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/postproc/evaluate.hpp>
 #include <vca/postproc/force.hpp>
 #include <vca/postproc/sweep.hpp>
@@ -23,14 +23,14 @@ using Clock = std::chrono::steady_clock;
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
   const unsigned threads = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 0;
-  const mesh::Case c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   std::vector<double> walls;
   postproc::SweepResult last;
   for (int k = 0; k < repeats; ++k) {
-    postproc::SweepOptions so;
+    postproc::SweepOptions so = casefile::sweep_options(c);
     so.progress = false;
     so.threads = threads;
-    last = postproc::run_sweep(c, so);
+    last = postproc::run_sweep(c.model, so);
     walls.push_back(last.timings.wall);
     std::printf("run %d: %.3f s wall (%zu positions, %u threads)\n", k + 1, last.timings.wall, last.rows.size(),
                 last.threads);

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
@@ -45,20 +45,20 @@ int main(int argc, char** argv) {
   std::vector<double> scales;
   for (int i = 4; i < argc; ++i) scales.push_back(std::atof(argv[i]));
   const char* case_env = std::getenv("VCA_CASE");
-  const auto c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  const auto opts = solver::parse_solver_options(c);
+  const auto c = casefile::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  const auto opts = c.solver;
   const auto model = band ? mesh::CoilModel::Band : mesh::CoilModel::Conforming;
   std::printf("# %s, P%d\n# scale x_mm triangles dofs newton F_z_N psi_Wb W_J Wc_J Bmax_T t_solve_s\n",
               band ? "band (one mesh, moving window)" : "conforming (one mesh per position)", order);
   for (double s : scales) {
-    mesh::Problem pb0 = c.problem_at(band ? 0.0 : xs.front(), model);
+    mesh::Problem pb0 = c.model.problem_at(band ? 0.0 : xs.front(), model);
     pb0.mesh.order = order;
     scale_mesh(pb0, s);
     mesh::TriMesh m_band;
     if (band) m_band = mesh::generate_mesh(pb0);
     solver::Solution prev;
     for (double x : xs) {
-      mesh::Problem pb = c.problem_at(x, model);
+      mesh::Problem pb = c.model.problem_at(x, model);
       pb.mesh = pb0.mesh;
       const mesh::TriMesh m_conf = band ? mesh::TriMesh{} : mesh::generate_mesh(pb);
       const mesh::TriMesh& m = band ? m_band : m_conf;

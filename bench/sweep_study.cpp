@@ -12,7 +12,7 @@
 #include <vector>
 
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/postproc/evaluate.hpp>
 #include <vca/postproc/force.hpp>
@@ -49,35 +49,35 @@ int main(int argc, char** argv) {
   }
   const double scale = std::atof(argv[3]);
   const char* case_env = std::getenv("VCA_CASE");
-  mesh::Case c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  if (const char* cr = std::getenv("VCA_CORNER_REFINE"); cr && c.cvca) {
+  casefile::Case c = casefile::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+  if (const char* cr = std::getenv("VCA_CORNER_REFINE"); cr && c.model.cvca) {
     // Experiment: refinement boxes (half-width 4 x size) at the CVCA's iron and magnet corners.
-    const auto& p = *c.cvca;
+    const auto& p = *c.model.cvca;
     const double h = std::atof(cr) * units::mm, w = 4 * h;
     const double zm0 = p.x1 + p.x3, zm1 = zm0 + p.l_m;
     for (const auto& [r, z] : std::vector<std::pair<double, double>>{
              {p.r, p.x1}, {p.r + p.g, p.x1}, {p.r_m, zm0}, {p.r_m, zm1}, {p.r, p.L_A()}})
-      c.base.mesh.refine.push_back({{std::max(0.0, r - w), r + w, z - w, z + w}, h});
+      c.model.base.mesh.refine.push_back({{std::max(0.0, r - w), r + w, z - w, z + w}, h});
   }
-  scale_mesh(c.base.mesh, scale);
-  postproc::PostprocOptions po = postproc::parse_postproc_options(c);
+  scale_mesh(c.model.base.mesh, scale);
+  postproc::PostprocOptions po = c.post;
   if (argc > 4) po.stress_band = std::atof(argv[4]) * units::mm;
   std::printf("# %s, scale %.3f, stress band %.2f mm\n# scale x_mm dofs newton F_lorentz_N F_stress_raw_N F_stress_N F_virtual_N "
               "psi_Wb L_inc_mH L_app_mH sat_fraction B_avg_max_T B_max_T Bm_min_T\n",
               band ? "band" : "conforming", scale, po.stress_band / units::mm);
   if (band) {
-    postproc::SweepOptions so;
+    postproc::SweepOptions so = casefile::sweep_options(c);
     so.x = xs;
     so.post = po;
     so.progress = false;
-    const postproc::SweepResult r = postproc::run_sweep(c, so);
+    const postproc::SweepResult r = postproc::run_sweep(c.model, so);
     for (const auto& row : r.rows) print_row(scale, r.dofs, row);
     std::printf("# wall %.2f s\n", r.timings.wall);
     return 0;
   }
-  const auto so = solver::parse_solver_options(c);
+  const auto so = c.solver;
   for (double x : xs) {
-    mesh::Problem pb = c.problem_at(x, mesh::CoilModel::Conforming);
+    mesh::Problem pb = c.model.problem_at(x, mesh::CoilModel::Conforming);
     solver::apply_order(so, pb);
     const mesh::TriMesh m = mesh::generate_mesh(pb);
     solver::MagnetostaticSolver sv(pb, m, so);
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     pb0.coils[0].current = 0;
     solver::MagnetostaticSolver sv0(pb0, m, so);
     const solver::Solution s0 = sv0.solve();
-    postproc::SweepRow row = postproc::evaluate_row(sv, s, s0.A, 0, c.cvca ? c.cvca->coil_sign : 1.0, sat,
+    postproc::SweepRow row = postproc::evaluate_row(sv, s, s0.A, 0, c.model.cvca ? c.model.cvca->coil_sign : 1.0, sat,
                                                     postproc::free_air_elements(sv, 0), po);
     row.x = x;
     row.F_virtual = 0;

@@ -1,7 +1,7 @@
-# vca_common: units, constants, errors, logging, strict TOML reading, CSV, atomic output,
+# vca_common: units, constants, errors, logging, CSV, atomic output,
 # progress bar, deterministic parallel loops. Depends on nothing else of vca.
 find_package(fmt REQUIRED)
 vca_add_module(common
-  SOURCES src/error.cpp src/log.cpp src/toml_reader.cpp src/output_dir.cpp src/csv.cpp
+  SOURCES src/error.cpp src/log.cpp src/output_dir.cpp src/csv.cpp
           src/progress.cpp src/parallel.cpp
-  PUBLIC_DEPS Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt Threads::Threads)
+  PUBLIC_DEPS Eigen3::Eigen fmt::fmt Threads::Threads)

@@ -1,7 +1,7 @@
 # vca_postproc (issue 4): force three ways, flux linkage, inductance, saturation, the K(x)/L(x)
 # sweep. docs/theory.md section 3.
 vca_add_module(postproc
-  SOURCES src/postproc_options.cpp src/force.cpp src/field_sampler.cpp src/saturation.cpp
+  SOURCES src/force.cpp src/field_sampler.cpp src/saturation.cpp
           src/nodal_field.cpp src/sweep.cpp src/sweep_report.cpp
   PUBLIC_DEPS vca::solver nlohmann_json::nlohmann_json)
 

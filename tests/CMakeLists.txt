@@ -1,5 +1,6 @@
 # One gtest executable per module (tests/<module>/test_*.cpp), labels unit | case | slow.
 add_subdirectory(common)
+add_subdirectory(casefile)
 add_subdirectory(mesh)
 add_subdirectory(solver)
 add_subdirectory(raster)

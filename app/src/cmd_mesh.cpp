@@ -3,7 +3,7 @@
 
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/mesh/vtu.hpp>
 
@@ -29,9 +29,9 @@ void register_mesh(CLI::App& app, Action& action) {
   cmd->add_option("-o,--out", o->out, "Output directory")->capture_default_str();
   cmd->callback([o, &action] {
     action = [o] {
-      const mesh::Case c = mesh::load_case(o->case_file);
+      const casefile::Case c = casefile::load_case(o->case_file);
       const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
-      const mesh::Problem pb = c.problem_at(x);
+      const mesh::Problem pb = c.model.problem_at(x);
       mesh::MeshStats stats;
       const mesh::TriMesh m = mesh::generate_mesh(pb, &stats);
       OutputDir out(o->out);

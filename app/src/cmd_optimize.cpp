@@ -12,7 +12,7 @@
 #include <vca/common/units.hpp>
 #include <vca/design/optimize.hpp>
 #include <vca/design/settings.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 
 namespace vca::app {
 
@@ -30,8 +30,8 @@ void register_optimize(CLI::App& app, Action& action) {
   cmd->add_option("--seed", o->seed, "Random seed (overrides [design] seed)")->check(CLI::NonNegativeNumber);
   cmd->callback([o, &action] {
     action = [o] {
-      const mesh::Case c = mesh::load_case(o->case_file);
-      design::DesignSettings s = design::read_design_settings(c);
+      const casefile::Case c = casefile::load_case(o->case_file);
+      design::DesignSettings s = casefile::design_settings(c);
       if (o->seed) s.nsga.seed = static_cast<std::uint64_t>(*o->seed);
       OutputDir out(o->out);  // created before the run: nothing is written unless it succeeds
       Progress bar("optimize", s.nsga.max_generations);

@@ -5,7 +5,7 @@
 
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 
 #include <fmt/format.h>
 
@@ -33,9 +33,9 @@ void register_render(CLI::App& app, Action& action) {
   cmd->add_flag("--no-mirror", o->no_mirror, "Do not write flux_density_mirror.png");
   cmd->callback([o, &action] {
     action = [o] {
-      const mesh::Case c = mesh::load_case(o->case_file);
+      const casefile::Case c = casefile::load_case(o->case_file);
       // Options are checked before the (long) solve: bad input writes nothing.
-      RenderSettings settings = read_render_settings(c);
+      RenderSettings settings = c.render;
       if (o->size) std::tie(settings.options.width, settings.options.height) = parse_size(*o->size, "--size");
       if (o->window) settings.options.window = parse_window_mm(*o->window, "--window");
       if (o->no_mirror) settings.mirror_image = false;

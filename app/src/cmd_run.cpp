@@ -23,7 +23,7 @@
 #include <vca/dynamics/simulate.hpp>
 #include <vca/dynamics/tables.hpp>
 #include <vca/postproc/sweep.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/mesh/vtu.hpp>
 
@@ -44,22 +44,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int run_main_job(const std::string& case_file, const std::string& out_dir) {
   const auto t_all = std::chrono::steady_clock::now();
-  const mesh::Case c = mesh::load_case(case_file);
+  const casefile::Case c = casefile::load_case(case_file);
   OutputDir out(out_dir);
   nlohmann::ordered_json summary;
-  summary["case"] = c.name;
+  summary["case"] = c.model.name;
   summary["case_file"] = case_file;
   const double x = c.default_x();
   // Every section is read before any work, so that a bad key fails at once (exit 2).
-  const RenderSettings render_settings = read_render_settings(c);
-  const postproc::PostprocOptions post = postproc::parse_postproc_options(c);
-  const bool with_design = c.root->contains("design");
-  const std::optional<design::DesignSettings> design_settings =
-      with_design ? std::optional(design::read_design_settings(c)) : std::nullopt;
-  const bool with_dynamics = c.root->contains("dynamics");
-  const std::optional<dynamics::DynamicsParams> dyn_params =
-      with_dynamics ? std::optional(dynamics::parse_dynamics(*c.root, c.file, c.cvca ? &*c.cvca : nullptr))
-                    : std::nullopt;
+  const RenderSettings render_settings = c.render;
+  const std::optional<design::DesignSettings>& design_settings = c.design;
+  const std::optional<dynamics::DynamicsParams>& dyn_params = c.dynamics;
 
   // [1] + [2] mesh and nonlinear solve at the case's position.
   auto t0 = std::chrono::steady_clock::now();
@@ -96,9 +90,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
 
   // [3] the K(x)/L(x) sweep over the stroke (issue 4).
   t0 = std::chrono::steady_clock::now();
-  postproc::SweepOptions so;
-  so.post = post;
-  const postproc::SweepResult sweep = postproc::run_sweep(c, so);
+  const postproc::SweepResult sweep = postproc::run_sweep(c.model, casefile::sweep_options(c));
   postproc::write_sweep_outputs(out, "sweep/", sweep);
   const auto sweep_json = postproc::sweep_report(sweep);
   {

@@ -9,10 +9,9 @@
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/progress.hpp>
-#include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
 #include <vca/dynamics/params.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/dynamics/report.hpp>
 #include <vca/dynamics/simulate.hpp>
 #include <vca/dynamics/tables.hpp>
@@ -32,14 +31,7 @@ int run_simulate(const SimulateOptions& o) {
   namespace dyn = vca::dynamics;
   // A case with geometry is loaded (and validated) by load_case(); its [cvca] gives the coil
   // diameter. A case that holds only [dynamics] (the tables come from elsewhere) is read as is.
-  const toml::table raw = TomlReader::parse_file(o.case_file);
-  dyn::DynamicsParams p;
-  if (raw.contains("cvca") || raw.contains("region")) {
-    const mesh::Case c = mesh::load_case(o.case_file);
-    p = dyn::parse_dynamics(*c.root, c.file, c.cvca ? &*c.cvca : nullptr);
-  } else {
-    p = dyn::parse_dynamics(raw, o.case_file);
-  }
+  const dyn::DynamicsParams p = casefile::read_dynamics_file(o.case_file);
   std::filesystem::path table_file = o.tables.empty() ? p.tables_csv : std::filesystem::path(o.tables);
   if (table_file.empty())
     throw InputError(o.case_file, "dynamics.tables_csv", 0,

@@ -5,7 +5,7 @@
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/solver/newton.hpp>
 
 #include <fmt/format.h>
@@ -27,7 +27,7 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->add_option("-o,--out", o->out, "Output directory")->capture_default_str();
   cmd->callback([o, &action] {
     action = [o] {
-      const mesh::Case c = mesh::load_case(o->case_file);
+      const casefile::Case c = casefile::load_case(o->case_file);
       const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
       const SolveRun run = run_solve(c, x);
       log::debug("newton:\n{}", solver::format_history(run.solution.history));

@@ -11,7 +11,7 @@
 
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/postproc/sweep.hpp>
 
 #include <fmt/format.h>
@@ -46,19 +46,19 @@ void register_sweep(CLI::App& app, Action& action) {
       ->needs(render);
   cmd->callback([o, &action] {
     action = [o] {
-      const mesh::Case c = mesh::load_case(o->case_file);
+      const casefile::Case c = casefile::load_case(o->case_file);
       // Render options are checked before the (long) sweep: bad input writes nothing.
       std::optional<RenderSettings> rs;
       if (o->render) {
-        rs = read_render_settings(c);
+        rs = c.render;
         if (o->size) std::tie(rs->options.width, rs->options.height) = parse_size(*o->size, "--size");
         if (o->window) rs->options.window = parse_window_mm(*o->window, "--window");
       }
-      postproc::SweepOptions so;
-      so.currents = o->currents;
+      postproc::SweepOptions so = casefile::sweep_options(c);
+      if (!o->currents.empty()) so.currents = o->currents;
       so.threads = o->threads;
       so.keep_solutions = o->render;
-      const postproc::SweepResult r = postproc::run_sweep(c, so);
+      const postproc::SweepResult r = postproc::run_sweep(c.model, so);
       OutputDir out(o->out);
       postproc::write_sweep_outputs(out, "", r);
       std::string frames;

@@ -5,10 +5,10 @@
 
 namespace vca::app {
 
-nlohmann::ordered_json mesh_report(const mesh::Case& c, const mesh::Problem& pb, const mesh::TriMesh& m,
+nlohmann::ordered_json mesh_report(const casefile::Case& c, const mesh::Problem& pb, const mesh::TriMesh& m,
                                    const mesh::MeshStats& stats, double x) {
   nlohmann::ordered_json j;
-  j["case"] = c.name;
+  j["case"] = c.model.name;
   j["x_mm"] = x / units::mm;
   j["triangles"] = stats.triangles;
   j["nodes"] = stats.nodes;

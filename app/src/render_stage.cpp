@@ -9,48 +9,11 @@
 #include <fmt/format.h>
 
 #include <vca/common/error.hpp>
-#include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
 #include <vca/postproc/nodal_field.hpp>
 #include <vca/render/image.hpp>
 
 namespace vca::app {
-
-RenderSettings read_render_settings(const mesh::Case& c) {
-  RenderSettings s;
-  if (!c.root) return s;
-  const toml::node* node = c.root->get("render");
-  if (node == nullptr) return s;
-  const toml::table* table = node->as_table();
-  if (table == nullptr) {
-    TomlReader top(c.file.string(), *c.root);
-    top.fail("render", "must be a table ([render])");
-  }
-  TomlReader r(c.file.string(), *table, "render");
-  auto& o = s.options;
-  if (r.has("size_px")) {
-    const auto v = r.get_double_array("size_px");
-    if (v.size() != 2 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || v[0] < 64 || v[1] < 64 ||
-        v[0] > 8192 || v[1] > 8192)
-      r.fail("size_px", "must be [width, height] in pixels, each an integer in 64..8192");
-    o.width = static_cast<int>(v[0]);
-    o.height = static_cast<int>(v[1]);
-  }
-  if (r.has("window_mm")) {
-    const auto v = r.get_double_array("window_mm");
-    if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2]))
-      r.fail("window_mm", "must be [r0, r1, z0, z1] in mm with r1 > r0 and z1 > z0");
-    o.window = mesh::Box{v[0] * units::mm, v[1] * units::mm, v[2] * units::mm, v[3] * units::mm};
-  }
-  s.mirror_image = r.get_bool("mirror", s.mirror_image);
-  o.flux_lines = static_cast<int>(r.get_int("flux_lines", o.flux_lines));
-  if (o.flux_lines < 1 || o.flux_lines > 500) r.fail("flux_lines", "must be in 1..500");
-  if (r.has("flux_per_line_Wb")) o.flux_per_line = r.get_positive("flux_per_line_Wb");
-  if (r.has("B_max_T")) o.B_max = r.get_positive("B_max_T");
-  o.flux_lines_on_saturation = r.get_bool("flux_lines_on_saturation", o.flux_lines_on_saturation);
-  r.finish();
-  return s;
-}
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
   int w = 0, h = 0;
@@ -89,7 +52,7 @@ ImageFields image_fields(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   return f;
 }
 
-nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c,
+nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                             const SolveRun& run, const RenderSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TriMesh& m = run.mesh;
@@ -101,8 +64,8 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
 
   render::PlotOptions opt = settings.options;
   const double current = run.problem.coils.empty() ? 0.0 : run.problem.coils.front().current;
-  opt.title = run.problem.coils.empty() ? fmt::format("{}: x = {:.1f} mm", c.name, run.x / units::mm)
-                                        : render::plot_title(c.name, run.x, current);
+  opt.title = run.problem.coils.empty() ? fmt::format("{}: x = {:.1f} mm", c.model.name, run.x / units::mm)
+                                        : render::plot_title(c.model.name, run.x, current);
   render::Renderer renderer;
   const auto fd = renderer.flux_density(m, psi, B, opt);
   const auto sa = renderer.saturation(m, psi, B, sat, opt);
@@ -122,7 +85,7 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
 
   const auto& w = fd.frame.window;
   nlohmann::ordered_json j;
-  j["case"] = c.name;
+  j["case"] = c.model.name;
   j["x_mm"] = run.x / units::mm;
   j["I_A"] = current;
   j["width_px"] = opt.width;

@@ -9,21 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include <vca/common/output_dir.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/render/plot.hpp>
 
 #include "solve_report.hpp"
 
 namespace vca::app {
 
-/// What to draw: the [render] section of the case (docs/case-format.md), then CLI overrides.
-struct RenderSettings {
-  render::PlotOptions options;  ///< size, window [m], flux lines, colour-bar top
-  bool mirror_image = true;     ///< also write flux_density_mirror.png (the full r-z plane)
-};
+/// What to draw: the [render] section of the case (casefile::Case::render), then CLI overrides.
+using casefile::RenderSettings;
 
-/// [render] of @p c (strict: unknown keys are InputError with file, key, line).
-RenderSettings read_render_settings(const mesh::Case& c);
 /// "1920x1080" -> (1920, 1080); InputError naming @p option otherwise.
 std::pair<int, int> parse_size(const std::string& text, const std::string& option);
 /// "r0,r1,z0,z1" in mm -> Box [m]; InputError naming @p option otherwise.
@@ -47,7 +42,7 @@ inline constexpr const char* kBRecovery =
 /// Render the solve @p run and write `<prefix>flux_density.png`, `<prefix>saturation.png`,
 /// `<prefix>flux_density_mirror.png` (if settings.mirror_image) and `<prefix>render.json`.
 /// Returns the JSON written.
-nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c,
+nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                             const SolveRun& run, const RenderSettings& settings);
 
 }  // namespace vca::app

@@ -9,11 +9,11 @@
 
 namespace vca::app {
 
-SolveRun run_solve(const mesh::Case& c, double x) {
+SolveRun run_solve(const casefile::Case& c, double x) {
   SolveRun run;
   run.x = x;
-  run.options = solver::parse_solver_options(c);
-  run.problem = c.problem_at(x);
+  run.options = c.solver;
+  run.problem = c.model.problem_at(x);
   solver::apply_order(run.options, run.problem);
   run.mesh = mesh::generate_mesh(run.problem, &run.mesh_stats);
   const auto t0 = std::chrono::steady_clock::now();
@@ -23,10 +23,10 @@ SolveRun run_solve(const mesh::Case& c, double x) {
   return run;
 }
 
-nlohmann::ordered_json solve_report(const mesh::Case& c, const SolveRun& run) {
+nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run) {
   const solver::Solution& s = run.solution;
   nlohmann::ordered_json j;
-  j["case"] = c.name;
+  j["case"] = c.model.name;
   j["x_mm"] = run.x / units::mm;
   j["dofs"] = s.dofs;
   j["element_order"] = s.order;
@@ -80,7 +80,7 @@ nlohmann::ordered_json solve_report(const mesh::Case& c, const SolveRun& run) {
 }
 
 // solution.vtu: point field A; cell fields B (element average, (B_r, B_z, 0)), |B|, mu_r.
-void write_solve_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c, const SolveRun& run) {
+void write_solve_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run) {
   const solver::Solution& s = run.solution;
   const mesh::TriMesh& m = run.mesh;
   mesh::VtuField A{"A_Wb_per_m", 1, std::vector<double>(s.A.data(), s.A.data() + s.A.size())};

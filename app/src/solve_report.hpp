@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <vca/common/output_dir.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
@@ -25,13 +25,13 @@ struct SolveRun {
 };
 
 /// Mesh and solve case @p c at position @p x [m] with the case's [solver] options.
-SolveRun run_solve(const mesh::Case& c, double x);
+SolveRun run_solve(const casefile::Case& c, double x);
 
 /// solve.json (dofs, element_order, newton_iterations, final_residual, energy_J, coenergy_J,
 /// B_max_iron_T, plus history, timings, per-coil psi and Lorentz force).
-nlohmann::ordered_json solve_report(const mesh::Case& c, const SolveRun& run);
+nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run);
 
 /// Write `<prefix>solution.vtu` and `<prefix>solve.json` into @p out (prefix e.g. "solve/").
-void write_solve_outputs(OutputDir& out, const std::string& prefix, const mesh::Case& c, const SolveRun& run);
+void write_solve_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run);
 
 }  // namespace vca::app

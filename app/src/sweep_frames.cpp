@@ -45,8 +45,8 @@ struct CoilOutline {
   std::optional<mesh::Box> window;
   std::string band;  ///< the band region's name
 };
-CoilOutline coil_outline(const mesh::Case& c, const postproc::SweepResult& r, double x) {
-  const mesh::Problem p = c.problem_at(x, c.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming);
+CoilOutline coil_outline(const casefile::Case& c, const postproc::SweepResult& r, double x) {
+  const mesh::Problem p = c.model.problem_at(x, c.model.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming);
   for (const auto& coil : p.coils)
     if (coil.name == r.coil_name && coil.window && coil.region >= 0)
       return {coil.window, p.regions[static_cast<std::size_t>(coil.region)].name};
@@ -60,7 +60,7 @@ CoilOutline coil_outline(const mesh::Case& c, const postproc::SweepResult& r, do
 // instead of a full field per frame. One Renderer (OSMesa context) on this thread; the PNG of
 // frame i is encoded and written on a second thread while frame i + 1 is drawn (the files are
 // the same either way).
-nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& prefix, const mesh::Case& c,
+nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                           const postproc::SweepResult& r, const RenderSettings& settings) {
   const auto t_start = Clock::now();
   if (r.A.size() != r.rows.size()) throw std::logic_error("write_sweep_frames: the sweep kept no solutions");

@@ -31,13 +31,13 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 /// The driven coil: [postproc] coil by name, else the first coil whose window moves, else coil 0.
-std::size_t driven_coil(const mesh::Case& c, const PostprocOptions& po) {
+std::size_t driven_coil(const mesh::Model& c, const PostprocOptions& po) {
   const auto& coils = c.base.coils;
-  if (coils.empty()) throw InputError(c.file.string(), "coil", 0, "the case has no coil: nothing to sweep");
+  if (coils.empty()) throw InputError(c.source, "coil", 0, "the case has no coil: nothing to sweep");
   if (!po.coil.empty()) {
     for (std::size_t k = 0; k < coils.size(); ++k)
       if (coils[k].name == po.coil) return k;
-    throw InputError(c.file.string(), "postproc.coil", 0, fmt::format("no coil named '{}'", po.coil));
+    throw InputError(c.source, "postproc.coil", 0, fmt::format("no coil named '{}'", po.coil));
   }
   if (c.cvca) return 0;
   for (std::size_t k = 0; k < coils.size(); ++k)
@@ -46,7 +46,7 @@ std::size_t driven_coil(const mesh::Case& c, const PostprocOptions& po) {
 }
 
 struct Setup {
-  const mesh::Case& c;
+  const mesh::Model& c;
   std::size_t coil = 0;
   double sign = 1;
   /// The problem at position x with the driven coil carrying I (reference direction) [m, A].
@@ -139,17 +139,17 @@ SweepRow evaluate_row(solver::MagnetostaticSolver& sv, const solver::Solution& s
 // (T3.15) Fixed mesh, fixed blocks of positions, warm starts within a block, every block started
 // from the solution with the coil's current zero, so that the result of each position depends on
 // its block only, never on the number of threads or the scheduling.
-SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options) {
+SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   const auto t_start = Clock::now();
   SweepResult res;
   res.case_name = c.name;
-  res.case_file = c.file.string();
-  res.post = options.post ? *options.post : parse_postproc_options(c);
-  res.solver_options = solver::parse_solver_options(c);
+  res.case_file = c.source;
+  res.post = options.post;
+  res.solver_options = options.solver;
   const PostprocOptions& po = res.post;
-  const std::string file = c.file.string();
+  const std::string& file = c.source;
 
-  res.x = options.x.empty() ? c.sweep.x : options.x;
+  res.x = options.x;
   if (res.x.empty()) throw InputError(file, "sweep", 0, "no positions to sweep");
   for (std::size_t i = 1; i < res.x.size(); ++i)
     if (!(res.x[i] > res.x[i - 1]))
@@ -179,7 +179,6 @@ SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options) {
                      "several sweep positions but the driven coil does not move (needs window_mm and moves = true)");
 
   if (!options.currents.empty()) res.currents = options.currents;
-  else if (!c.sweep.currents.empty()) res.currents = c.sweep.currents;
   else res.currents = {c.cvca ? c.cvca->current() : coil0.current};
 
   const unsigned threads_req = options.threads ? options.threads : (po.threads ? po.threads : default_thread_count());

@@ -10,6 +10,7 @@
 
 #include <vca/common/csv.hpp>
 #include <vca/common/error.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/dynamics/identify.hpp>
 #include <vca/dynamics/params.hpp>
 #include <vca/dynamics/simulate.hpp>
@@ -73,8 +74,7 @@ TEST(CmdSimulate, WritesAllOutputsWithTheIssueKeys) {
   for (const char* c : {"t_s", "x_mm", "v_m_per_s", "I_A", "V_cmd_V", "E_V", "T_coil_C", "R_ohm", "F_N"})
     EXPECT_GE(csv.column(c), 0) << c;
   // Same numbers as a direct library run of the same parameters.
-  const toml::table root = toml::parse_file((d / "case.toml").string());
-  const auto p = vca::dynamics::parse_dynamics(root, d / "case.toml");  // D from the raw [cvca]
+  const auto p = vca::casefile::read_dynamics_file(d / "case.toml");  // D from the [cvca]
   const auto r = vca::dynamics::simulate(p, vca::dynamics::read_tables(d / "table.csv"));
   EXPECT_NEAR(j["final_position_mm"].get<double>(), r.samples.back().x * 1e3, 1e-9);
   EXPECT_NEAR(j["peak_current_A"].get<double>(), r.peak_current, 1e-12);

@@ -4,6 +4,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_image decodes pareto.png in the test
 vca_add_gtest(test_design
   SOURCES test_hypervolume.cpp test_nondominated.cpp test_variation.cpp test_nsga2.cpp
-          test_circuit.cpp test_cvca_problem.cpp test_settings.cpp test_candidate.cpp
+          test_circuit.cpp test_cvca_problem.cpp test_candidate.cpp
           test_optimize.cpp
-  DEPS vca::design PkgConfig::STB nlohmann_json::nlohmann_json)
+  DEPS vca::design vca::casefile PkgConfig::STB nlohmann_json::nlohmann_json)

@@ -17,7 +17,7 @@
 #include <vca/common/error.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/design/optimize.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 
 using namespace vca::design;
 namespace fs = std::filesystem;
@@ -161,9 +161,9 @@ TEST(OptimizeOutputs, CvcaSectionLoadsAsACase) {
     std::ofstream out(file);
     out << "[case]\nname = \"selected\"\n\n" << cvca_toml_text(r.cvca);
   }
-  const auto c = vca::mesh::load_case(file);
-  ASSERT_TRUE(c.cvca);
-  const auto& p = *c.cvca;
+  const auto c = vca::casefile::load_case(file);
+  ASSERT_TRUE(c.model.cvca);
+  const auto& p = *c.model.cvca;
   for (auto [a, b] : {std::pair{p.r, r.cvca.r}, {p.g, r.cvca.g}, {p.r_m, r.cvca.r_m}, {p.l_m, r.cvca.l_m},
                       {p.l, r.cvca.l}, {p.c, r.cvca.c}, {p.s, r.cvca.s}, {p.x1, r.cvca.x1}, {p.x2, r.cvca.x2},
                       {p.x3, r.cvca.x3}, {p.J, r.cvca.J}, {p.N, r.cvca.N}})

@@ -1,4 +1,4 @@
 # Tests of the time-domain model (issue 7). Everything here runs in a few seconds.
 vca_add_gtest(test_dynamics
-  SOURCES test_rodas.cpp test_amplifier.cpp test_model.cpp test_closed_loop.cpp test_physics.cpp test_identify.cpp test_inputs.cpp
+  SOURCES test_rodas.cpp test_amplifier.cpp test_model.cpp test_closed_loop.cpp test_physics.cpp test_identify.cpp
   DEPS vca::dynamics vca::plot)

@@ -1,1 +1,1 @@
-vca_add_gtest(test_mesh SOURCES test_case_file.cpp test_cvca.cpp test_mesher.cpp DEPS vca::mesh)
+vca_add_gtest(test_mesh SOURCES test_cvca.cpp test_mesher.cpp DEPS vca::mesh vca::casefile)

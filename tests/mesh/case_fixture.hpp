@@ -7,7 +7,7 @@
 #include <string>
 
 #include <vca/common/error.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 
 namespace vca::test {
 
@@ -22,7 +22,7 @@ inline std::filesystem::path write_case(const std::string& name, const std::stri
 inline InputError expect_case_error(const std::string& name, const std::string& text) {
   const auto p = write_case(name, text);
   try {
-    mesh::load_case(p);
+    casefile::load_case(p);
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), p.string()) << e.what();
     return e;

@@ -19,8 +19,8 @@ using namespace vca::mesh;
 
 namespace {
 TriMesh paper_mesh(double x = 0, MeshStats* st = nullptr) {
-  static const Case c = load_case(test::paper_case_path());
-  return generate_mesh(c.problem_at(x), st);
+  static const casefile::Case c = casefile::load_case(test::paper_case_path());
+  return generate_mesh(c.model.problem_at(x), st);
 }
 }  // namespace
 
@@ -37,9 +37,9 @@ TEST(Mesher, PaperCaseQuality) {
 }
 
 TEST(Mesher, StraightRegionsHaveExactAreaAndVolume) {
-  const Case c = load_case(test::paper_case_path());
+  const casefile::Case c = casefile::load_case(test::paper_case_path());
   for (double x : {0.0, 12.5e-3, 65e-3}) {
-    const Problem pb = c.problem_at(x);
+    const Problem pb = c.model.problem_at(x);
     const TriMesh m = generate_mesh(pb);
     const auto meas = measure_regions(m);
     for (std::size_t k = 0; k < pb.regions.size(); ++k) {
@@ -57,8 +57,8 @@ TEST(Mesher, StraightRegionsHaveExactAreaAndVolume) {
 }
 
 TEST(Mesher, RegionsTileTheDomain) {
-  const Case c = load_case(test::paper_case_path());
-  const Problem pb = c.problem_at(0);
+  const casefile::Case c = casefile::load_case(test::paper_case_path());
+  const Problem pb = c.model.problem_at(0);
   const TriMesh m = generate_mesh(pb);
   double total = 0;
   for (std::size_t t = 0; t < m.num_triangles(); ++t) total += m.area(t);
@@ -123,8 +123,8 @@ TEST(Mesher, SecondOrderNodesAreSharedEdgeMidpoints) {
 }
 
 TEST(Mesher, LocalSizeControlAndGrading) {
-  const Case c = load_case(test::paper_case_path());
-  const Problem pb = c.problem_at(0);
+  const casefile::Case c = casefile::load_case(test::paper_case_path());
+  const Problem pb = c.model.problem_at(0);
   const TriMesh m = generate_mesh(pb);
   const int coil = pb.region_index("coil");
   const double h_coil = pb.mesh.region_size.at("coil");
@@ -151,7 +151,7 @@ TEST(Mesher, Deterministic) {
 
 TEST(Mesher, ArcRegionIsInscribedPolygon) {
   // A half disc of radius 10 mm on the axis, arc discretised at 5 degrees: 36 segments.
-  const auto c = load_case(test::write_case("sphere.toml", R"(
+  const auto c = casefile::load_case(test::write_case("sphere.toml", R"(
 [[region]]
 name = "ball"
 material = "steel_1010"
@@ -160,7 +160,7 @@ arcs = [{edge = 2, angle_deg = 180}]
 [mesh]
 max_segment_deg = 5
 )"));
-  const Problem& pb = c.base;
+  const Problem& pb = c.model.base;
   ASSERT_EQ(pb.regions[0].boundary.vertices.size(), 37u);
   const TriMesh m = generate_mesh(pb);
   const auto meas = measure_regions(m);
@@ -174,13 +174,13 @@ max_segment_deg = 5
 }
 
 TEST(Mesher, OpenBoundaryShellAndRectangleDomain) {
-  const auto c = load_case(test::write_case("open.toml", std::string(test::generic_case) + R"(
+  const auto c = casefile::load_case(test::write_case("open.toml", std::string(test::generic_case) + R"(
 [boundary]
 type = "open"
 radius_mm = 40
 shell_ratio = 1.5
 )"));
-  const TriMesh m = generate_mesh(c.base);
+  const TriMesh m = generate_mesh(c.model.base);
   ASSERT_TRUE(m.shell.present);
   EXPECT_DOUBLE_EQ(m.shell.r_in, 40e-3);
   EXPECT_NEAR(m.shell.r_out, 60e-3, 1e-15);
@@ -201,13 +201,13 @@ shell_ratio = 1.5
   const double ann = 0.5 * std::numbers::pi * (60e-3 * 60e-3 - 40e-3 * 40e-3);
   EXPECT_NEAR(shell_area, ann, 2e-3 * ann);
 
-  const auto r = load_case(test::write_case("rect.toml", std::string(test::generic_case) + R"(
+  const auto r = casefile::load_case(test::write_case("rect.toml", std::string(test::generic_case) + R"(
 [boundary]
 type = "uniform_field"
 B0_T = 0.1
 box_mm = [0, 50, -30, 50]
 )"));
-  const TriMesh mr = generate_mesh(r.base);
+  const TriMesh mr = generate_mesh(r.model.base);
   double area = 0;
   for (std::size_t t = 0; t < mr.num_triangles(); ++t) area += mr.area(t);
   EXPECT_NEAR(area, 50e-3 * 80e-3, 1e-9 * 4e-3);

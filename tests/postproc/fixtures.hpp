@@ -5,7 +5,7 @@
 #include <string>
 
 #include <vca/common/constants.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/problem.hpp>
 #include <vca/solver/quadrature.hpp>
 #include <vca/mesh/mesher.hpp>
@@ -17,8 +17,8 @@
 
 namespace vca::test {
 
-inline const mesh::Case& paper_case() {
-  static const mesh::Case c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+inline const casefile::Case& paper_case() {
+  static const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   return c;
 }
 
@@ -42,7 +42,7 @@ struct CoaxialCoils {
 inline mesh::Problem coaxial_problem(const CoaxialCoils& cc, double I1, double I2, double h, double dz = 0) {
   mesh::Problem pb;
   pb.name = "coaxial";
-  pb.materials = mesh::material_library();
+  pb.materials = casefile::material_library();
   pb.boundary.kind = mesh::BoundaryKind::Open;
   pb.boundary.shape = mesh::DomainShape::Semicircle;
   pb.boundary.radius = 0.040;

@@ -29,7 +29,7 @@ struct Verdict {
 Verdict solve_corner(double h) {
   mesh::Problem pb;
   pb.name = "corner";
-  pb.materials = mesh::material_library();
+  pb.materials = casefile::material_library();
   mesh::MaterialSpec iron;
   iron.name = "iron";
   iron.mu_r = 1000;

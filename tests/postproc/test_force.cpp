@@ -113,7 +113,7 @@ TEST(PaperCase, ForceThreeWaysAgreeOnTheBandMesh) {
     SweepOptions so;
     so.x = xs;
     so.progress = false;
-    const SweepResult r = run_sweep(test::paper_case(), so);
+    const SweepResult r = run_sweep(test::paper_case().model, so);
     for (const SweepRow& row : r.rows) {
       std::printf("paper x = %5.2f mm: Lorentz %.6f N, stress %.6f N (%.2e), virtual %.6f N (%.2e)\n", row.x * 1e3,
                   row.F_lorentz, row.F_stress, row.F_stress / row.F_lorentz - 1, row.F_virtual,

@@ -43,15 +43,15 @@ TEST(Inductance, LinearAirCoilBothEqualTwoWOverISquared) {
 TEST(Inductance, LinearIronActuatorBothEqualTwoWOverISquared) {
   // The paper's actuator with linear iron (mu_r = 1000) and the magnet's remanence removed
   // (a linear mu_r = 1.0833 body): a linear problem with iron, on the sweep's band mesh.
-  mesh::Case c = test::paper_case();
-  mesh::MaterialSpec& steel = c.base.materials.at("steel_1010");
+  casefile::Case c = test::paper_case();
+  mesh::MaterialSpec& steel = c.model.base.materials.at("steel_1010");
   steel.kind = mesh::MaterialKind::Linear;
   steel.mu_r = 1000;
-  c.base.materials.at("ndfeb_n42").Br = 0;
+  c.model.base.materials.at("ndfeb_n42").Br = 0;
   SweepOptions so;
   so.x = {20e-3, 45e-3};
   so.progress = false;
-  const SweepResult r = run_sweep(c, so);
+  const SweepResult r = run_sweep(c.model, so);
   for (const SweepRow& row : r.rows) {
     const double L_energy = 2 * row.energy / (row.I * row.I);
     std::printf("linear iron, x = %.1f mm: L_inc %.10e H, L_app %.10e H, 2W/I^2 %.10e H\n", row.x * 1e3, row.L_inc,
@@ -67,12 +67,12 @@ TEST(Inductance, IncrementalIsTheDerivativeOfTheNonlinearFluxLinkage) {
   // Paper case (steel 1010 saturating, magnet on), x = 20 mm: three currents I - d, I, I + d in
   // one sweep; L_inc(I) against the central difference of psi (O(d^2) ~ 1e-8 relative, Newton
   // tolerance ~1e-11 psi / d ~ 1e-7): 1e-5. L_app (secant, frozen) differs: the iron saturates.
-  const double I = test::paper_case().cvca->current(), d = 1e-3 * I;
+  const double I = test::paper_case().model.cvca->current(), d = 1e-3 * I;
   SweepOptions so;
   so.x = {20e-3};
   so.currents = {I - d, I, I + d};
   so.progress = false;
-  const SweepResult r = run_sweep(test::paper_case(), so);
+  const SweepResult r = run_sweep(test::paper_case().model, so);
   ASSERT_EQ(r.rows.size(), 3u);
   const double fd = (r.row(2, 0).psi - r.row(0, 0).psi) / (2 * d);
   const SweepRow& row = r.row(1, 0);
@@ -89,13 +89,13 @@ TEST(BackEmf, KEqualsKBAtSmallCurrent) {
   //   |K - k_B| <= 1.5 [ c h^2 |k_B''| + |I| |L'| / 2 ] + 1e-4 |K|
   // with c = 1/6 (central) or 1/3 (one-sided ends) the three-point truncation (T3.6), L' from the
   // sweep's L_inc (the first correction in I, T3.8), and 1e-4 for the discretisation noise.
-  const double I = 0.01 * test::paper_case().cvca->current();
+  const double I = 0.01 * test::paper_case().model.cvca->current();
   for (const std::vector<double>& xs : {std::vector<double>{0.0, 0.5e-3, 1.0e-3, 1.5e-3}, {32.0e-3, 32.5e-3, 33.0e-3}}) {
     SweepOptions so;
     so.x = xs;
     so.currents = {I};
     so.progress = false;
-    const SweepResult r = run_sweep(test::paper_case(), so);
+    const SweepResult r = run_sweep(test::paper_case().model, so);
     const std::size_t n = xs.size();
     const double h = xs[1] - xs[0];
     // Second derivative of k_B from the exact derivative kB_exact (T3.8).
@@ -122,7 +122,7 @@ TEST(BackEmf, ZeroCurrentRowTakesTheLimit) {
   so.x = {10e-3, 10.5e-3};
   so.currents = {0.0};
   so.progress = false;
-  const SweepResult r = run_sweep(test::paper_case(), so);
+  const SweepResult r = run_sweep(test::paper_case().model, so);
   for (const SweepRow& row : r.rows) {
     EXPECT_EQ(row.F_lorentz, 0.0);
     EXPECT_DOUBLE_EQ(row.K, row.kB_exact);

@@ -29,15 +29,9 @@ SweepResult reduced_sweep(unsigned threads, std::size_t block, bool keep = false
   PostprocOptions po;
   po.block_positions = block;
   so.post = po;
-  return run_sweep(test::paper_case(), so);
+  return run_sweep(test::paper_case().model, so);
 }
 
-mesh::Case case_from(const std::string& text) {
-  mesh::Case c;
-  c.file = "inline.toml";
-  c.root = std::make_shared<toml::table>(toml::parse(text));
-  return c;
-}
 }  // namespace
 
 TEST(Sweep, TableIsIdenticalForOneAndTwoThreads) {
@@ -69,7 +63,7 @@ TEST(Sweep, OutputsCarryTheContractColumnsAndKeys) {
   so.currents = {1.0, 1.8};
   so.progress = false;
   so.keep_solutions = true;
-  const SweepResult r = run_sweep(test::paper_case(), so);
+  const SweepResult r = run_sweep(test::paper_case().model, so);
   const auto dir = std::filesystem::path(::testing::TempDir()) / "postproc_sweep_out";
   std::filesystem::remove_all(dir);
   {
@@ -120,61 +114,25 @@ TEST(Sweep, InputErrors) {
   SweepOptions so;
   so.progress = false;
   so.x = {10e-3, 10e-3};
-  EXPECT_THROW(run_sweep(test::paper_case(), so), InputError);  // not strictly increasing
+  EXPECT_THROW(run_sweep(test::paper_case().model, so), InputError);  // not strictly increasing
   so.x = {10e-3, 70e-3};
-  EXPECT_THROW(run_sweep(test::paper_case(), so), InputError);  // outside the stroke
+  EXPECT_THROW(run_sweep(test::paper_case().model, so), InputError);  // outside the stroke
   // A generic case whose regions move cannot use one fixed mesh.
-  mesh::Case c;
-  c.file = "moving.toml";
+  mesh::Model c;
+  c.source = "moving.toml";
   c.base = test::coaxial_problem(test::CoaxialCoils{}, 1.0, 1.0, 1e-3);
   c.base.regions[0].moves = true;
-  c.sweep.x = {0.0};
+  so.x = {0.0};
   EXPECT_THROW(run_sweep(c, so), InputError);
-}
-
-TEST(PostprocOptions, DefaultsKeysAndStrictness) {
-  const PostprocOptions d = parse_postproc_options(case_from("name = 'x'\n"));
-  EXPECT_FALSE(d.B_knee.has_value());
-  EXPECT_DOUBLE_EQ(d.disc_diameter, 1e-3);
-  EXPECT_DOUBLE_EQ(d.spacing(), 0.125e-3);
-  EXPECT_DOUBLE_EQ(d.stress_band, 3e-3);
-  EXPECT_EQ(d.block_positions, 8u);
-  const PostprocOptions o = parse_postproc_options(case_from(
-      "[postproc]\nB_knee_T = 1.6\ndisc_diameter_mm = 2\nsample_spacing_mm = 0.2\nstress_band_mm = 0\n"
-      "demag_margin = 0.2\ncoil = 'c2'\nblock_positions = 4\nextrapolate = false\nthreads = 1\n"));
-  EXPECT_DOUBLE_EQ(*o.B_knee, 1.6);
-  EXPECT_DOUBLE_EQ(o.disc_diameter, 2e-3);
-  EXPECT_DOUBLE_EQ(o.spacing(), 0.2e-3);
-  EXPECT_DOUBLE_EQ(o.stress_band, 0.0);
-  EXPECT_DOUBLE_EQ(o.demag_margin, 0.2);
-  EXPECT_EQ(o.coil, "c2");
-  EXPECT_EQ(o.block_positions, 4u);
-  EXPECT_FALSE(o.extrapolate);
-  EXPECT_EQ(o.threads, 1u);
-  auto fails = [](const std::string& text, const std::string& key) {
-    try {
-      parse_postproc_options(case_from(text));
-    } catch (const InputError& e) {
-      EXPECT_NE(e.key().find(key), std::string::npos) << e.what();
-      return;
-    }
-    ADD_FAILURE() << "no error for " << text;
-  };
-  fails("[postproc]\nknee_T = 1.5\n", "postproc.knee_T");
-  fails("[postproc]\nB_knee_T = -1\n", "postproc.B_knee_T");
-  fails("[postproc]\ndisc_diameter_mm = 1\nsample_spacing_mm = 0.6\n", "postproc.sample_spacing_mm");
-  fails("[postproc]\ndemag_margin = 1.5\n", "postproc.demag_margin");
-  fails("[postproc]\nblock_positions = 0\n", "postproc.block_positions");
-  fails("postproc = 3\n", "postproc");
 }
 
 TEST(Sweep, GenericCaseWithoutIronOrMagnet) {
   // cases/examples/coaxial_coils.toml: coil 1 driven (1 A), coil 2 open; nothing moves, one
   // position. No iron: no saturation summary; the self-force of a lone coil is zero.
-  const mesh::Case c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/examples/coaxial_coils.toml");
-  SweepOptions so;
+  const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/examples/coaxial_coils.toml");
+  SweepOptions so = casefile::sweep_options(c);
   so.progress = false;
-  const SweepResult r = run_sweep(c, so);
+  const SweepResult r = run_sweep(c.model, so);
   ASSERT_EQ(r.rows.size(), 1u);
   const SweepRow& row = r.rows[0];
   EXPECT_EQ(r.coil_name, "coil1");

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include <vca/common/constants.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
@@ -21,8 +21,8 @@ using namespace vca::solver;
 
 namespace {
 
-const mesh::Case& paper_case() {
-  static const mesh::Case c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
+const casefile::Case& paper_case() {
+  static const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   return c;
 }
 
@@ -36,7 +36,7 @@ const Paper& paper(double x_mm = 0) {
   auto it = cache.find(x_mm);
   if (it == cache.end()) {
     Paper p;
-    p.pb = paper_case().problem_at(x_mm * 1e-3);
+    p.pb = paper_case().model.problem_at(x_mm * 1e-3);
     p.m = mesh::generate_mesh(p.pb);
     it = cache.emplace(x_mm, std::move(p)).first;
   }
@@ -94,7 +94,7 @@ TEST(Nonlinear, SolutionIndependentOfInitialGuess) {
   for (Eigen::Index i = 0; i < ref.A.size(); ++i) guesses[2].A[i] = ref.A[i] * (1 + 0.5 * u(rng));
   // A converged solution at another coil position and current.
   {
-    mesh::Problem other = paper_case().problem_at(20e-3);
+    mesh::Problem other = paper_case().model.problem_at(20e-3);
     other.coils[0].current *= -3;
     guesses[3] = solve(other, p.m);
   }
@@ -173,7 +173,7 @@ TEST(Nonlinear, FrozenResponseOfLinearMaterialsIsTheLinearSolveWithMagnetsOff) {
 
 TEST(Nonlinear, TwoSolvesOnTwoThreadsAreIdenticalToSerial) {
   const Paper& p = paper();
-  mesh::Problem q = paper_case().problem_at(0);
+  mesh::Problem q = paper_case().model.problem_at(0);
   q.coils[0].current *= 2;
   const Solution a = solve(p.pb, p.m), b = solve(q, p.m);
   Solution ta, tb;
@@ -226,14 +226,14 @@ TEST(Nonlinear, CoenergyDerivativeIsTheLorentzForce) {
   // (T2.26): at constant current F_z = dW'/dx (the coil moves along +z by x). Band model: one mesh,
   // the coil window moved by +-h on it (same discretisation for the three solves).
   const double x = 20e-3, h = 0.25e-3;
-  mesh::Problem pb = paper_case().problem_at(x, mesh::CoilModel::Band);
+  mesh::Problem pb = paper_case().model.problem_at(x, mesh::CoilModel::Band);
   const mesh::TriMesh m = mesh::generate_mesh(pb);
   MagnetostaticSolver sv(pb, m);
   const Solution s0 = sv.solve();
   const double F = coil_force_z(m, sv.coil_quadrature(0), sv.problem().coils[0], s0.A);
   double Wc[2];
   for (int k = 0; k < 2; ++k) {
-    sv.set_sources(paper_case().problem_at(x + (k ? h : -h), mesh::CoilModel::Band));
+    sv.set_sources(paper_case().model.problem_at(x + (k ? h : -h), mesh::CoilModel::Band));
     Wc[k] = sv.solve(&s0).coenergy_J;
   }
   const double F_vw = (Wc[1] - Wc[0]) / (2 * h);

@@ -1,16 +1,14 @@
 #pragma once
-// The [design] section of a case file (docs/case-format.md, "[design]"): every key carries its
-// unit and defaults to the paper's value (sections 2.1-2.2, Tables 1-2). Converted to SI here.
+// Settings of the design study: the case file's [design] section (read by vca_casefile;
+// docs/case-format.md, "[design]"). Every default is the paper's value (sections 2.1-2.2,
+// Tables 1-2). SI.
 #include <array>
 #include <map>
 #include <string>
 
-#include <toml++/toml.h>
-
 #include <vca/design/circuit.hpp>
 #include <vca/design/cvca_problem.hpp>
 #include <vca/design/nsga2.hpp>
-#include <vca/mesh/case_file.hpp>
 #include <vca/mesh/cvca.hpp>
 #include <vca/mesh/material_spec.hpp>
 
@@ -52,16 +50,5 @@ struct DesignSettings {
   bool round_to_mm = true;        ///< manufacturing rounding of the selected design (paper, Table 3)
   FamilyRule family = FamilyRule::MinPower;
 };
-
-/// Read [design] from @p root (absent section: all defaults). The magnet's line comes from
-/// @p materials[magnet_material] (a PermanentMagnet), unless both H_m_kA_per_m and B_m_T are
-/// given. @p cvca (if the case is a [cvca] case) supplies the defaults of N and the materials.
-/// Throws InputError naming the file, key and line.
-DesignSettings read_design_settings(const toml::table& root, const std::string& file,
-                                    const std::map<std::string, mesh::MaterialSpec>& materials,
-                                    const mesh::CvcaParams* cvca = nullptr);
-
-/// The same for a loaded case (its root, base.materials and cvca).
-DesignSettings read_design_settings(const mesh::Case& c);
 
 }  // namespace vca::design

@@ -1,21 +1,16 @@
 #pragma once
-// All parameters of the time-domain model, in SI, as parsed from the [dynamics] section of a case
-// file (docs/case-format.md, "[dynamics]"). Defaults are the paper's Table 4 and section 5.5.
+// All parameters of the time-domain model, in SI (the case file's [dynamics] section, read by
+// vca_casefile; docs/case-format.md, "[dynamics]"). Defaults are the paper's Table 4 and
+// section 5.5.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 
-#include <toml++/toml.h>
-
 #include <vca/dynamics/amplifier.hpp>
 #include <vca/dynamics/signal.hpp>
 #include <vca/dynamics/tables.hpp>
 #include <vca/dynamics/thermal.hpp>
-
-namespace vca::mesh {
-struct CvcaParams;
-}
 
 namespace vca::dynamics {
 
@@ -73,18 +68,5 @@ struct DynamicsParams {
   /// The paper's set-up: Table 4, the 50 mm step, T_inf = T0 = 25 C, F_E = 0.
   static DynamicsParams paper_defaults();
 };
-
-/// Parse the [dynamics] section of @p root (the case file's document) strictly: every key is
-/// checked and unknown keys are errors (InputError with file, key, line). A missing section gives
-/// the paper defaults. The coil diameter comes from @p cvca (2 x outer coil radius) if given,
-/// else from dynamics.thermal.coil_diameter_mm. Relative paths are resolved against the case
-/// file's folder.
-DynamicsParams parse_dynamics(const toml::table& root, const std::filesystem::path& case_file,
-                              const mesh::CvcaParams* cvca = nullptr);
-
-/// The coil's outer radius from a raw [cvca] table, with CvcaParams' defaults for missing keys
-/// (r_mm, g_mm, c_mm, c_in_mm), for use before load_case() is available. Nothing is validated
-/// here: the [cvca] section belongs to the mesh module.
-std::optional<double> coil_outer_radius_from_toml(const toml::table& root);
 
 }  // namespace vca::dynamics

@@ -1,11 +1,10 @@
 #pragma once
-// Post-processing settings and their case-file section [postproc] (docs/case-format.md,
-// "## [postproc]"). SI inside; the keys carry their unit (mm, T).
+// Post-processing settings (the case file's [postproc], read by vca_casefile; docs/case-format.md,
+// "## [postproc]"). SI inside; the case-file keys carry their unit (mm, T).
 #include <cstddef>
 #include <optional>
 #include <string>
 
-#include <vca/mesh/case_file.hpp>
 
 namespace vca::postproc {
 
@@ -42,10 +41,5 @@ struct PostprocOptions {
   /// The lattice spacing actually used [m].
   double spacing() const { return sample_spacing > 0 ? sample_spacing : disc_diameter / 8; }
 };
-
-/// Read the optional [postproc] section of a case (strict: unknown keys are errors, exit 2).
-/// Keys: B_knee_T, disc_diameter_mm, sample_spacing_mm, stress_band_mm, demag_margin, coil,
-/// block_positions, extrapolate, threads.
-PostprocOptions parse_postproc_options(const mesh::Case& c);
 
 }  // namespace vca::postproc

@@ -1,7 +1,7 @@
 #pragma once
 // K(x)/L(x) sweep of a case over coil positions and currents (issue 4; docs/theory.md (T3.15)).
 //
-//   SweepResult r = vca::postproc::run_sweep(case);          // positions/currents of the case
+//   SweepResult r = vca::postproc::run_sweep(model, options);  // casefile::sweep_options(case)
 //   vca::OutputDir out(dir);
 //   vca::postproc::write_sweep_outputs(out, "", r);           // table.csv, sweep.json
 //   out.commit();
@@ -22,7 +22,7 @@
 
 #include <vca/common/csv.hpp>
 #include <vca/common/output_dir.hpp>
-#include <vca/mesh/case_file.hpp>
+#include <vca/mesh/model.hpp>
 #include <vca/mesh/tri_mesh.hpp>
 #include <vca/postproc/postproc_options.hpp>
 #include <vca/postproc/saturation.hpp>
@@ -31,16 +31,16 @@
 namespace vca::postproc {
 
 struct SweepOptions {
-  std::vector<double> x;         ///< positions [m]; empty = Case::sweep.x
+  std::vector<double> x;         ///< positions [m] (strictly increasing; at least one)
   /// Currents per turn [A] in the coil's reference direction (cvca: current_direction; generic:
-  /// +phi); empty = Case::sweep.currents, else the case's own current.
+  /// +phi); empty = the model's own current.
   std::vector<double> currents;
-  /// Override of [postproc] threads (0 = keep); results do not depend on it.
+  /// Override of post.threads (0 = keep); results do not depend on it.
   unsigned threads = 0;
   bool progress = true;          ///< progress bar on a terminal
   bool keep_solutions = false;   ///< keep A of every row (renderer, tests)
-  /// Override the [postproc] section (tests); unset = parse_postproc_options(case).
-  std::optional<PostprocOptions> post;
+  solver::SolverOptions solver;  ///< the case's [solver]
+  PostprocOptions post;          ///< the case's [postproc]
 };
 
 /// One row of table.csv: one position at one current. SI (the CSV converts).
@@ -96,9 +96,10 @@ struct SweepResult {
   }
 };
 
-/// Run the sweep. Throws InputError (case: no coil, moving regions, bad [postproc]) and
-/// SolverError/ConvergenceError (with the position and current in the message).
-SweepResult run_sweep(const mesh::Case& c, const SweepOptions& options = {});
+/// Run the sweep of @p model. Throws InputError (no coil, moving regions, positions outside the
+/// stroke, bad options) and SolverError/ConvergenceError (with the position and current in the
+/// message).
+SweepResult run_sweep(const mesh::Model& model, const SweepOptions& options);
 
 /// table.csv of every row (columns with units: x_mm, I_A, F_lorentz_N, ...; docs/case-format.md).
 CsvTable sweep_table(const SweepResult& r);

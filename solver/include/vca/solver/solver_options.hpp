@@ -1,6 +1,6 @@
 #pragma once
-// Solver settings and their case-file section [solver] (docs/case-format.md, "## [solver]").
-#include <vca/mesh/case_file.hpp>
+// Solver settings (the case file's [solver], read by vca_casefile; docs/case-format.md).
+#include <vca/mesh/problem.hpp>
 #include <vca/solver/newton.hpp>
 #include <vca/solver/sparse_cholesky.hpp>
 
@@ -22,10 +22,5 @@ void apply_order(const SolverOptions& options, mesh::Problem& problem);
 
 /// The rule degree actually used for element order @p order.
 int effective_quadrature_degree(const SolverOptions& options, int order);
-
-/// Read the optional [solver] section of a case (strict: unknown keys are errors, exit 2).
-/// Keys: order, quadrature_degree, max_newton_iterations, residual_tol, update_tol, line_search,
-/// factorization ("auto" | "simplicial" | "supernodal").
-SolverOptions parse_solver_options(const mesh::Case& c);
 
 }  // namespace vca::solver

@@ -1,23 +1,24 @@
 // Material descriptions from TOML: the built-in library (cases/materials/library.toml, compiled in)
 // and a case's own [materials.NAME] tables. Keys: docs/case-format.md, "[materials]".
-#include "materials_impl.hpp"
+#include "readers.hpp"
 
 #include <vca/common/constants.hpp>
 #include <vca/common/csv.hpp>
 #include <vca/common/error.hpp>
-#include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
 
 #include <sstream>
 
 #include <fmt/format.h>
 
-namespace vca::mesh {
-
-namespace detail {
-extern const char* const material_library_toml;
+namespace vca::casefile::data {
+extern const char* const material_library_toml;  // material_library_data.cpp (generated)
 extern const char* const steel_1010_bh_csv;
-}  // namespace detail
+}  // namespace vca::casefile::data
+
+namespace vca::casefile {
+
+using namespace vca::mesh;
 
 namespace {
 
@@ -32,7 +33,7 @@ void read_bh_csv(const CsvTable& t, const std::string& source, MaterialSpec& m) 
 
 }  // namespace
 
-MaterialSpec parse_material(TomlReader& r, const std::string& name, const std::filesystem::path& base_dir,
+MaterialSpec detail::read_material(TomlReader& r, const std::string& name, const std::filesystem::path& base_dir,
                             bool builtin) {
   MaterialSpec m;
   m.name = name;
@@ -56,7 +57,7 @@ MaterialSpec parse_material(TomlReader& r, const std::string& name, const std::f
       const std::string file = r.get_string("bh_csv");
       if (builtin) {
         if (file != "steel_1010_bh.csv") r.fail("bh_csv", "unknown built-in table");
-        std::istringstream in(detail::steel_1010_bh_csv);
+        std::istringstream in(data::steel_1010_bh_csv);
         read_bh_csv(parse_csv(in, "cases/materials/steel_1010_bh.csv"), "cases/materials/steel_1010_bh.csv", m);
       } else {
         const std::filesystem::path p = base_dir / file;
@@ -87,14 +88,14 @@ MaterialSpec parse_material(TomlReader& r, const std::string& name, const std::f
 
 std::map<std::string, MaterialSpec> material_library() {
   static const std::map<std::string, MaterialSpec> lib = [] {
-    const toml::table t = toml::parse(detail::material_library_toml);
+    const toml::table t = toml::parse(data::material_library_toml);
     const std::string src = "cases/materials/library.toml";
     TomlReader top(src, t);
     std::map<std::string, MaterialSpec> out;
     for (const auto& [k, v] : t) {
       const std::string name(k.str());
       TomlReader r = top.sub(name);
-      out.emplace(name, parse_material(r, name, {}, true));
+      out.emplace(name, detail::read_material(r, name, {}, true));
     }
     top.finish();
     return out;
@@ -102,4 +103,4 @@ std::map<std::string, MaterialSpec> material_library() {
   return lib;
 }
 
-}  // namespace vca::mesh
+}  // namespace vca::casefile

@@ -12,21 +12,21 @@ using vca::test::expect_case_error;
 using vca::test::write_case;
 
 TEST(CaseFile, GenericCaseConvertsToSI) {
-  const auto c = mesh::load_case(write_case("generic.toml", test::generic_case));
-  ASSERT_EQ(c.base.regions.size(), 2u);
-  EXPECT_DOUBLE_EQ(c.base.regions[0].boundary.bounding_box().r1, 10e-3);
-  ASSERT_EQ(c.base.coils.size(), 1u);
-  EXPECT_DOUBLE_EQ(c.base.coils[0].current, 2.0);
-  EXPECT_NEAR(c.base.coils[0].area, 3e-3 * 10e-3, 1e-18);
+  const auto c = casefile::load_case(write_case("generic.toml", test::generic_case));
+  ASSERT_EQ(c.model.base.regions.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.model.base.regions[0].boundary.bounding_box().r1, 10e-3);
+  ASSERT_EQ(c.model.base.coils.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.model.base.coils[0].current, 2.0);
+  EXPECT_NEAR(c.model.base.coils[0].area, 3e-3 * 10e-3, 1e-18);
   // N I / A = 100 * 2 / 30 mm^2 = 6.667 A/mm^2.
-  EXPECT_NEAR(c.base.coils[0].current_density(), 200.0 / 30e-6, 1e-6);
+  EXPECT_NEAR(c.model.base.coils[0].current_density(), 200.0 / 30e-6, 1e-6);
   // Automatic semicircle enclosing the model with the default padding factor 3.
-  EXPECT_EQ(c.base.boundary.shape, mesh::DomainShape::Semicircle);
-  EXPECT_GT(c.base.boundary.radius, 2.9 * std::hypot(15e-3, 10e-3));
+  EXPECT_EQ(c.model.base.boundary.shape, mesh::DomainShape::Semicircle);
+  EXPECT_GT(c.model.base.boundary.radius, 2.9 * std::hypot(15e-3, 10e-3));
 }
 
 TEST(CaseFile, GrossCurrentDensityGivesCurrentPerTurn) {
-  const auto c = mesh::load_case(write_case("jcoil.toml", R"(
+  const auto c = casefile::load_case(write_case("jcoil.toml", R"(
 [[region]]
 name = "w"
 material = "copper"
@@ -38,13 +38,13 @@ J_A_per_mm2 = 4
 direction = "-phi"
 )"));
   // I = J A / N = 4e6 * 10e-6 / 50 = 0.8 A, negative direction.
-  EXPECT_NEAR(c.base.coils[0].current, -0.8, 1e-12);
+  EXPECT_NEAR(c.model.base.coils[0].current, -0.8, 1e-12);
 }
 
 TEST(CaseFile, PaperCaseMatchesTable3) {
-  const auto c = mesh::load_case(test::paper_case_path());
-  ASSERT_TRUE(c.cvca.has_value());
-  const auto& p = *c.cvca;
+  const auto c = casefile::load_case(test::paper_case_path());
+  ASSERT_TRUE(c.model.cvca.has_value());
+  const auto& p = *c.model.cvca;
   EXPECT_DOUBLE_EQ(p.r, 15e-3);
   EXPECT_DOUBLE_EQ(p.g, 5e-3);
   EXPECT_DOUBLE_EQ(p.r_m, 15e-3);
@@ -56,11 +56,11 @@ TEST(CaseFile, PaperCaseMatchesTable3) {
   ASSERT_EQ(c.sweep.x.size(), 131u);
   EXPECT_DOUBLE_EQ(c.sweep.x.front(), 0.0);
   EXPECT_NEAR(c.sweep.x.back(), 65e-3, 1e-15);
-  EXPECT_EQ(c.base.materials.at("steel_1010").kind, mesh::MaterialKind::Nonlinear);
+  EXPECT_EQ(c.model.base.materials.at("steel_1010").kind, mesh::MaterialKind::Nonlinear);
 }
 
 TEST(CaseFile, MaterialLibrary) {
-  const auto lib = mesh::material_library();
+  const auto lib = casefile::material_library();
   const auto& steel = lib.at("steel_1010");
   // FEMM's 1010 table as in shared/data/steel_1010_bh.csv: 23 points, (1591.5 A/m, 1.302 T).
   ASSERT_EQ(steel.bh_H.size(), 23u);
@@ -78,7 +78,7 @@ TEST(CaseFile, MaterialLibrary) {
 }
 
 TEST(CaseFile, CaseDefinedMaterialWithInlineTable) {
-  const auto c = mesh::load_case(write_case("mat.toml", std::string(R"(
+  const auto c = casefile::load_case(write_case("mat.toml", std::string(R"(
 [materials.my_iron]
 type = "nonlinear"
 H_A_per_m = [0, 100, 200, 400, 1000]
@@ -88,8 +88,8 @@ type = "magnet"
 Br_T = 1.2
 Hc_kA_per_m = 900
 )") + test::generic_case));
-  EXPECT_EQ(c.base.materials.at("my_iron").bh_B.back(), 1.6);
-  EXPECT_NEAR(c.base.materials.at("my_magnet").mu_r, 1.2 / (constants::mu0 * 900e3), 1e-12);
+  EXPECT_EQ(c.model.base.materials.at("my_iron").bh_B.back(), 1.6);
+  EXPECT_NEAR(c.model.base.materials.at("my_magnet").mu_r, 1.2 / (constants::mu0 * 900e3), 1e-12);
 }
 
 // ---- errors: each names file, key, (line) and reason ----
@@ -188,7 +188,7 @@ rect_mm = [0, 10, 0, 10]
 }
 
 TEST(CaseFileErrors, SharedEdgesAreNotOverlaps) {
-  EXPECT_NO_THROW(mesh::load_case(write_case("touch.toml", R"(
+  EXPECT_NO_THROW(casefile::load_case(write_case("touch.toml", R"(
 [[region]]
 name = "a"
 material = "steel_1010"

@@ -1,23 +1,19 @@
-#include <vca/postproc/postproc_options.hpp>
+// [postproc] -> postproc::PostprocOptions (docs/case-format.md, "## [postproc]").
+#include "readers.hpp"
 
-#include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
 
 #include <fmt/format.h>
 
-namespace vca::postproc {
+namespace vca::casefile {
 
-PostprocOptions parse_postproc_options(const mesh::Case& c) {
-  PostprocOptions o;
-  if (!c.root) return o;
-  const toml::node* node = c.root->get("postproc");
-  if (node == nullptr) return o;
-  const toml::table* table = node->as_table();
-  if (table == nullptr) {
-    TomlReader top(c.file.string(), *c.root);
-    top.fail("postproc", "must be a table ([postproc])");
-  }
-  TomlReader r(c.file.string(), *table, "postproc");
+// [postproc]: B_knee_T, disc_diameter_mm, sample_spacing_mm, stress_band_mm, demag_margin, coil,
+// block_positions, extrapolate, threads.
+postproc::PostprocOptions detail::read_postproc(const toml::table& root, const std::string& file) {
+  postproc::PostprocOptions o;
+  const toml::table* table = section(root, file, "postproc");
+  if (table == nullptr) return o;
+  TomlReader r(file, *table, "postproc");
   if (r.has("B_knee_T")) o.B_knee = r.get_positive("B_knee_T");
   else r.accept("B_knee_T");
   o.disc_diameter = r.get_positive("disc_diameter_mm", o.disc_diameter / units::mm) * units::mm;
@@ -40,4 +36,4 @@ PostprocOptions parse_postproc_options(const mesh::Case& c) {
   return o;
 }
 
-}  // namespace vca::postproc
+}  // namespace vca::casefile

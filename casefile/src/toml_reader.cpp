@@ -1,11 +1,11 @@
-#include <vca/common/toml_reader.hpp>
+#include "toml_reader.hpp"
 
 #include <vca/common/error.hpp>
 
 #include <cmath>
 #include <fmt/format.h>
 
-namespace vca {
+namespace vca::casefile {
 
 TomlReader::TomlReader(std::string file, const toml::table& table, std::string path)
     : file_(std::move(file)), table_(table), path_(std::move(path)) {}
@@ -241,4 +241,4 @@ void TomlReader::finish() const {
   }
 }
 
-}  // namespace vca
+}  // namespace vca::casefile

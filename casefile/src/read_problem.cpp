@@ -1,18 +1,18 @@
-// TOML case files -> Case (docs/case-format.md). The only place where mm, A/mm^2 and degrees
-// are converted to SI for the problem description.
-#include <vca/mesh/case_file.hpp>
+// The geometric part of a case file -> mesh::Model (docs/case-format.md): [case], [materials],
+// [mesh], [cvca] or [[region]]/[[coil]]/[[magnet]], [boundary], [sweep]. The only place where mm,
+// A/mm^2 and degrees are converted to SI for the problem description.
+#include "readers.hpp"
 
 #include <vca/common/error.hpp>
-#include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
-#include "materials_impl.hpp"
+namespace vca::casefile {
 
-namespace vca::mesh {
+using namespace vca::mesh;
 
 namespace {
 
@@ -298,12 +298,10 @@ void apply_mesh_defaults(MeshControls& m, const Box& model, const BoundarySpec& 
 
 }  // namespace
 
-Case load_case(const std::filesystem::path& file) {
-  Case c;
-  c.file = file;
+mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep) {
+  Model c;
+  c.source = file.string();
   const std::string fname = file.string();
-  c.root = std::make_shared<toml::table>(TomlReader::parse_file(file));
-  TomlReader top(fname, *c.root);
   c.name = file.stem().string();
   if (auto meta = top.sub_opt("case")) {
     c.name = meta->get_string("name", c.name);
@@ -313,12 +311,12 @@ Case load_case(const std::filesystem::path& file) {
 
   // Materials: the library, then the case's own (which may override by name).
   Problem& pb = c.base;
-  pb.materials = material_library();
+  pb.materials = casefile::material_library();
   if (auto mats = top.sub_opt("materials")) {
     for (const auto& [k, v] : mats->table()) {
       const std::string name(k.str());
       TomlReader r = mats->sub(name);
-      pb.materials[name] = parse_material(r, name, file.parent_path(), false);
+      pb.materials[name] = detail::read_material(r, name, file.parent_path(), false);
     }
     mats->finish();
   }
@@ -359,35 +357,32 @@ Case load_case(const std::filesystem::path& file) {
 
   // Sweep positions and currents.
   if (auto sw = top.sub_opt("sweep")) {
-    c.sweep.x = read_positions(*sw, fname);
+    sweep.x = read_positions(*sw, fname);
     if (sw->has("currents_A") && sw->has("J_A_per_mm2")) sw->fail("J_A_per_mm2", "give currents_A or J_A_per_mm2, not both");
-    if (sw->has("currents_A")) c.sweep.currents = sw->get_double_array("currents_A");
+    if (sw->has("currents_A")) sweep.currents = sw->get_double_array("currents_A");
     if (sw->has("J_A_per_mm2")) {
       if (!c.cvca) sw->fail("J_A_per_mm2", "only a [cvca] case converts J to a current; give currents_A");
       for (double j : sw->get_double_array("J_A_per_mm2"))
-        c.sweep.currents.push_back(j * units::A_per_mm2 * c.cvca->coil_area() / c.cvca->N);
+        sweep.currents.push_back(j * units::A_per_mm2 * c.cvca->coil_area() / c.cvca->N);
     }
     sw->accept("currents_A");
     sw->accept("J_A_per_mm2");
     sw->finish();
   }
-  if (c.sweep.x.empty()) {
+  if (sweep.x.empty()) {
     if (c.cvca) {
       // Default: the whole stroke in 0.5 mm steps (paper Fig. 8, 9): 131 positions for s = 65 mm.
       const long n = std::lround(c.cvca->s / (0.5 * mm));
-      for (long i = 0; i <= n; ++i) c.sweep.x.push_back(std::min(c.cvca->s, static_cast<double>(i) * 0.5 * mm));
+      for (long i = 0; i <= n; ++i) sweep.x.push_back(std::min(c.cvca->s, static_cast<double>(i) * 0.5 * mm));
     } else {
-      c.sweep.x = {0.0};
+      sweep.x = {0.0};
     }
   }
   if (c.cvca)
-    for (std::size_t i = 0; i < c.sweep.x.size(); ++i)
-      if (c.sweep.x[i] < -1e-12 || c.sweep.x[i] > c.cvca->s * (1 + 1e-12))
+    for (std::size_t i = 0; i < sweep.x.size(); ++i)
+      if (sweep.x[i] < -1e-12 || sweep.x[i] > c.cvca->s * (1 + 1e-12))
         throw InputError(fname, "sweep", 0,
-                         fmt::format("position {} mm lies outside the stroke [0, {}] mm", c.sweep.x[i] / mm, c.cvca->s / mm));
-
-  for (const auto& s : downstream_sections) top.accept(s);
-  top.finish();
+                         fmt::format("position {} mm lies outside the stroke [0, {}] mm", sweep.x[i] / mm, c.cvca->s / mm));
 
   // The domain is fixed from the extent over the whole sweep (the coil band for a CVCA, the
   // moving regions at every position for a generic case).
@@ -396,7 +391,7 @@ Case load_case(const std::filesystem::path& file) {
     const Problem band = build_cvca(*c.cvca, 0.0, CoilModel::Band);
     model = band.model_box();
   } else {
-    for (double x : c.sweep.x) {
+    for (double x : sweep.x) {
       const Problem px = c.problem_at(x);
       const Box b = px.model_box();
       model = {std::min(model.r0, b.r0), std::max(model.r1, b.r1), std::min(model.z0, b.z0), std::max(model.z1, b.z1)};
@@ -407,33 +402,8 @@ Case load_case(const std::filesystem::path& file) {
   pb.finalise(fname);
   // Every position of the sweep must give a valid problem (no overlaps as regions move).
   if (!c.cvca)
-    for (double x : c.sweep.x) c.problem_at(x);
+    for (double x : sweep.x) c.problem_at(x);
   return c;
 }
 
-Problem Case::problem_at(double x, CoilModel model) const {
-  Problem p;
-  if (cvca) {
-    p = build_cvca(*cvca, x, model);
-    p.materials = base.materials;
-    p.mesh = base.mesh;
-  } else {
-    p = base;
-    const double dx = x - default_x();
-    for (auto& r : p.regions)
-      if (r.moves)
-        for (auto& v : r.boundary.vertices) v.y() += dx;
-    for (auto& cl : p.coils)
-      if (cl.moves && cl.window) {
-        cl.window->z0 += dx;
-        cl.window->z1 += dx;
-      }
-  }
-  p.name = base.name;
-  p.boundary = base.boundary;
-  p.background_material = base.background_material;
-  if (base.boundary.radius > 0 || base.boundary.box) p.finalise(file.string());
-  return p;
-}
-
-}  // namespace vca::mesh
+}  // namespace vca::casefile

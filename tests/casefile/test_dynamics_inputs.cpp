@@ -14,6 +14,8 @@
 #include <vca/raster/png.hpp>
 #include <vca/raster/ticks.hpp>
 
+#include "readers.hpp"
+
 using namespace vca::dynamics;
 
 namespace {
@@ -34,7 +36,7 @@ vca::InputError table_error(const std::string& text) {
 vca::InputError case_error(const std::string& text) {
   const std::string f = write("c.toml", text);
   try {
-    parse_dynamics(toml::parse_file(f), f);
+    vca::casefile::detail::read_dynamics(toml::parse_file(f), f, nullptr);
   } catch (const vca::InputError& e) {
     return e;
   }
@@ -84,7 +86,7 @@ TEST(Params, UnitsConvertedOnceAtParse) {
                               "[dynamics.amplifier]\nC7_nF = 4.7\n"
                               "[dynamics.thermal]\nT0_C = 40\ncoil_diameter_mm = 40\n"
                               "[dynamics.input]\ntype = \"sine\"\noffset_mm = 30\namplitude_mm = 5\nfrequency_Hz = 2\n");
-  const DynamicsParams p = parse_dynamics(toml::parse_file(f), f);
+  const DynamicsParams p = vca::casefile::detail::read_dynamics(toml::parse_file(f), f, nullptr);
   EXPECT_DOUBLE_EQ(p.mech.m, 0.5);
   EXPECT_DOUBLE_EQ(p.mech.x_max, 0.06);
   EXPECT_DOUBLE_EQ(*p.mech.k_B, 3.0);

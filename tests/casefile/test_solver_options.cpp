@@ -4,19 +4,18 @@
 #include <vca/common/error.hpp>
 #include <vca/solver/solver_options.hpp>
 
+#include "readers.hpp"
+
 using namespace vca;
 
 namespace {
-mesh::Case case_from(const std::string& text) {
-  mesh::Case c;
-  c.file = "inline.toml";
-  c.root = std::make_shared<toml::table>(toml::parse(text));
-  return c;
+solver::SolverOptions read(const std::string& text) {
+  return casefile::detail::read_solver(toml::parse(text), "inline.toml");
 }
 }  // namespace
 
 TEST(SolverOptions, DefaultsWithoutSection) {
-  const auto o = solver::parse_solver_options(case_from("name = 'x'\n"));
+  const auto o = read(("name = 'x'\n"));
   EXPECT_EQ(o.order, 0);  // the [mesh] order applies
   mesh::Problem pb;
   pb.mesh.order = 1;
@@ -28,7 +27,7 @@ TEST(SolverOptions, DefaultsWithoutSection) {
 }
 
 TEST(SolverOptions, ReadsEveryKey) {
-  const auto o = solver::parse_solver_options(case_from(
+  const auto o = read((
       "[solver]\norder = 1\nquadrature_degree = 5\nmax_newton_iterations = 12\nresidual_tol = 1e-9\n"
       "update_tol = 1e-7\nline_search = false\nfactorization = 'simplicial'\n"));
   EXPECT_EQ(o.order, 1);
@@ -44,13 +43,13 @@ TEST(SolverOptions, ReadsEveryKey) {
 }
 
 TEST(SolverOptions, RejectsUnknownKeysAndBadValues) {
-  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\nordr = 2\n")), InputError);
-  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\norder = 3\n")), InputError);
-  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\nresidual_tol = -1\n")), InputError);
-  EXPECT_THROW(solver::parse_solver_options(case_from("[solver]\nfactorization = 'lu'\n")), InputError);
-  EXPECT_THROW(solver::parse_solver_options(case_from("solver = 3\n")), InputError);
+  EXPECT_THROW(read(("[solver]\nordr = 2\n")), InputError);
+  EXPECT_THROW(read(("[solver]\norder = 3\n")), InputError);
+  EXPECT_THROW(read(("[solver]\nresidual_tol = -1\n")), InputError);
+  EXPECT_THROW(read(("[solver]\nfactorization = 'lu'\n")), InputError);
+  EXPECT_THROW(read(("solver = 3\n")), InputError);
   try {
-    solver::parse_solver_options(case_from("[solver]\n\nmax_newton_iterations = 0\n"));
+    read(("[solver]\n\nmax_newton_iterations = 0\n"));
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "solver.max_newton_iterations");

@@ -1,4 +1,5 @@
-#include <vca/design/settings.hpp>
+// [design] -> design::DesignSettings (docs/case-format.md, "[design]").
+#include "readers.hpp"
 
 #include <cmath>
 
@@ -6,10 +7,11 @@
 
 #include <vca/common/constants.hpp>
 #include <vca/common/error.hpp>
-#include <vca/common/toml_reader.hpp>
 #include <vca/common/units.hpp>
 
-namespace vca::design {
+namespace vca::casefile {
+
+using namespace vca::design;
 
 namespace {
 
@@ -42,17 +44,12 @@ std::size_t read_count(TomlReader& t, const std::string& key, long long fallback
 
 }  // namespace
 
-DesignSettings read_design_settings(const toml::table& root, const std::string& file,
-                                    const std::map<std::string, mesh::MaterialSpec>& materials,
-                                    const mesh::CvcaParams* cvca) {
+design::DesignSettings detail::read_design(const toml::table& root, const std::string& file,
+                                           const std::map<std::string, mesh::MaterialSpec>& materials,
+                                           const mesh::CvcaParams* cvca) {
   static const toml::table empty;
-  const toml::table* section = &empty;
-  if (const toml::node* n = root.get("design")) {
-    section = n->as_table();
-    if (section == nullptr)
-      throw InputError(file, "design", static_cast<int>(n->source().begin.line), "expected a table [design]");
-  }
-  TomlReader t(file, *section, "design");
+  const toml::table* sec = section(root, file, "design");
+  TomlReader t(file, sec ? *sec : empty, "design");
   DesignSettings s;
   s.file = file;
   if (cvca) {
@@ -161,10 +158,4 @@ DesignSettings read_design_settings(const toml::table& root, const std::string& 
   return s;
 }
 
-DesignSettings read_design_settings(const mesh::Case& c) {
-  static const toml::table empty;
-  return read_design_settings(c.root ? *c.root : empty, c.file.string(), c.base.materials,
-                              c.cvca ? &*c.cvca : nullptr);
-}
-
-}  // namespace vca::design
+}  // namespace vca::casefile

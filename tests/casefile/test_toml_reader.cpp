@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <vca/common/error.hpp>
-#include <vca/common/toml_reader.hpp>
+#include "toml_reader.hpp"
 
 using vca::InputError;
-using vca::TomlReader;
+using vca::casefile::TomlReader;
 
 namespace {
 toml::table parse(std::string_view s) { return toml::parse(s); }

@@ -10,7 +10,7 @@
 
 #include <toml++/toml.h>
 
-namespace vca {
+namespace vca::casefile {
 
 class TomlReader {
  public:
@@ -77,4 +77,4 @@ class TomlReader {
   std::set<std::string> used_;
 };
 
-}  // namespace vca
+}  // namespace vca::casefile

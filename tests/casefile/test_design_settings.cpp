@@ -10,6 +10,8 @@
 #include <vca/common/error.hpp>
 #include <vca/design/settings.hpp>
 
+#include "readers.hpp"
+
 using namespace vca::design;
 using vca::InputError;
 
@@ -31,7 +33,7 @@ std::map<std::string, vca::mesh::MaterialSpec> library() {
 }
 DesignSettings read(const std::string& text, const vca::mesh::CvcaParams* cvca = nullptr) {
   const toml::table root = toml::parse(text);
-  return read_design_settings(root, "case.toml", library(), cvca);
+  return vca::casefile::detail::read_design(root, "case.toml", library(), cvca);
 }
 std::string error_of(const std::string& text) {
   try {
@@ -121,6 +123,6 @@ TEST(DesignSettings, ErrorsNameKeyAndLine) {
   EXPECT_NE(error_of("[design]\nobjective_max_mm = [1, 2]\n").find("expected 3 values"), std::string::npos);
   EXPECT_NE(error_of("[design]\npopulation = 2\n").find("must be >= 4"), std::string::npos);
   EXPECT_NE(error_of("[design]\ncrossover_fraction = 1.2\n").find("must lie in [0, 1]"), std::string::npos);
-  EXPECT_NE(error_of("design = 3\n").find("expected a table"), std::string::npos);
+  EXPECT_NE(error_of("design = 3\n").find("must be a table"), std::string::npos);
   EXPECT_NE(error_of("[design]\nP_max_W = -1\n").find("must be positive"), std::string::npos);
 }

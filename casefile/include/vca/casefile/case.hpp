@@ -1,0 +1,71 @@
+#pragma once
+// TOML case files (docs/case-format.md): the only module that reads them. load_case() reads and
+// checks every section at once and hands out plain option structs; the libraries below
+// (mesh, solver, postproc, graphics, design, dynamics) never see the parsed document, and toml++
+// stays private to this module. Millimetres, A/mm^2, degrees and Celsius are converted to SI
+// here (factors from common/units.hpp) and nowhere else on the input side.
+//
+//   const casefile::Case c = casefile::load_case("cases/paper_cvca.toml");
+//   postproc::run_sweep(c.model, casefile::sweep_options(c));
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vca/design/settings.hpp>
+#include <vca/dynamics/params.hpp>
+#include <vca/mesh/model.hpp>
+#include <vca/postproc/postproc_options.hpp>
+#include <vca/postproc/sweep.hpp>
+#include <vca/render/plot.hpp>
+#include <vca/solver/solver_options.hpp>
+
+namespace vca::casefile {
+
+/// [sweep]: positions and currents.
+struct SweepSpec {
+  std::vector<double> x;         ///< coil positions [m]
+  std::vector<double> currents;  ///< currents per turn [A]; empty = the case's own current
+};
+
+/// [render]: image size, window, flux lines, colour-bar top, mirror image.
+struct RenderSettings {
+  render::PlotOptions options;  ///< size, window [m], flux lines, colour-bar top
+  bool mirror_image = true;     ///< also write flux_density_mirror.png (the full r-z plane)
+};
+
+struct Case {
+  std::filesystem::path file;
+  mesh::Model model;                     ///< [cvca] or [[region]]/[[coil]]/[[magnet]], [materials], [mesh], [boundary]
+  SweepSpec sweep;                       ///< [sweep]
+  solver::SolverOptions solver;          ///< [solver]
+  postproc::PostprocOptions post;        ///< [postproc]
+  RenderSettings render;                 ///< [render]
+  std::optional<design::DesignSettings> design;      ///< [design], if the case has one
+  std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
+
+  const std::string& name() const { return model.name; }
+  double default_x() const { return model.default_x(); }
+};
+
+/// Read, convert and validate a case file: every section, strictly (a misspelt key is an error
+/// naming the file, key and line). Throws InputError on any problem.
+Case load_case(const std::filesystem::path& file);
+
+/// The [design] settings of @p c: its own section, or every default (the paper's problem) with
+/// N and the materials from its [cvca]. Throws InputError (e.g. no usable magnet material).
+design::DesignSettings design_settings(const Case& c);
+
+/// The [dynamics] parameters of a file that may hold only [dynamics] (the tables come from
+/// elsewhere): a case with geometry is loaded whole; otherwise only [dynamics] is read (its
+/// thermal section must then give the coil diameter).
+dynamics::DynamicsParams read_dynamics_file(const std::filesystem::path& file);
+
+/// Sweep options from the case: its positions, currents, [solver] and [postproc].
+postproc::SweepOptions sweep_options(const Case& c);
+
+/// The built-in material library (cases/materials/library.toml, compiled in).
+std::map<std::string, mesh::MaterialSpec> material_library();
+
+}  // namespace vca::casefile

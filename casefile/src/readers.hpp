@@ -1,0 +1,37 @@
+#pragma once
+// The section readers of load_case() (private to vca_casefile). Each reads one top-level section
+// of the parsed document strictly (finish(): unknown keys are errors) and returns SI structs.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include <vca/casefile/case.hpp>
+
+#include "toml_reader.hpp"
+
+namespace vca::casefile::detail {
+
+/// The table of top-level section @p key, nullptr if absent; InputError if it is not a table.
+const toml::table* section(const toml::table& root, const std::string& file, const std::string& key);
+
+/// One material table (library or case). @p builtin: bh_csv names a compiled-in table.
+mesh::MaterialSpec read_material(TomlReader& r, const std::string& name, const std::filesystem::path& base_dir,
+                                 bool builtin);
+/// [cvca] or [[region]]/[[coil]]/[[magnet]], [materials], [mesh], [boundary], [sweep], [case].
+mesh::Model read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep);
+solver::SolverOptions read_solver(const toml::table& root, const std::string& file);
+postproc::PostprocOptions read_postproc(const toml::table& root, const std::string& file);
+RenderSettings read_render(const toml::table& root, const std::string& file);
+/// [design] (absent: every default); N and the materials default to @p cvca's.
+design::DesignSettings read_design(const toml::table& root, const std::string& file,
+                                   const std::map<std::string, mesh::MaterialSpec>& materials,
+                                   const mesh::CvcaParams* cvca);
+/// [dynamics] (absent: the paper's defaults). The coil diameter comes from @p cvca (2 x outer
+/// coil radius) if given, else from dynamics.thermal.coil_diameter_mm. Relative paths are resolved
+/// against the case file's folder.
+dynamics::DynamicsParams read_dynamics(const toml::table& root, const std::filesystem::path& file,
+                                       const mesh::CvcaParams* cvca);
+
+}  // namespace vca::casefile::detail

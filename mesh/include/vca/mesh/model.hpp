@@ -1,0 +1,28 @@
+#pragma once
+// What a case describes geometrically: a CVCA from the paper's design variables ([cvca]) or a
+// generic problem, and the problem at any coil position x. Built by vca::casefile::load_case (the
+// only reader of case files); libraries take a Model and option structs, never the parsed file.
+#include <optional>
+#include <string>
+
+#include <vca/mesh/cvca.hpp>
+#include <vca/mesh/problem.hpp>
+
+namespace vca::mesh {
+
+struct Model {
+  std::string name;
+  std::string description;
+  std::string source;              ///< the case file, for messages (may be empty)
+  std::optional<CvcaParams> cvca;  ///< set for a [cvca] case
+  Problem base;                    ///< generic: the problem; cvca: the problem at cvca->x
+
+  /// The problem with the coil at position @p x [m] (generic cases: regions and coil windows
+  /// marked `moves` are shifted by x - default_x(); the boundary is the base problem's).
+  Problem problem_at(double x, CoilModel model = CoilModel::Conforming) const;
+  double default_x() const { return cvca ? cvca->x : 0.0; }
+  /// The stroke [0, s] of a CVCA; generic cases have none.
+  std::optional<double> stroke() const { return cvca ? std::optional(cvca->s) : std::nullopt; }
+};
+
+}  // namespace vca::mesh

@@ -1,0 +1,31 @@
+// mesh::Model: the problem at coil position x (a CVCA rebuilt, a generic problem shifted).
+#include <vca/mesh/model.hpp>
+
+namespace vca::mesh {
+
+Problem Model::problem_at(double x, CoilModel model) const {
+  Problem p;
+  if (cvca) {
+    p = build_cvca(*cvca, x, model);
+    p.materials = base.materials;
+    p.mesh = base.mesh;
+  } else {
+    p = base;
+    const double dx = x - default_x();
+    for (auto& r : p.regions)
+      if (r.moves)
+        for (auto& v : r.boundary.vertices) v.y() += dx;
+    for (auto& cl : p.coils)
+      if (cl.moves && cl.window) {
+        cl.window->z0 += dx;
+        cl.window->z1 += dx;
+      }
+  }
+  p.name = base.name;
+  p.boundary = base.boundary;
+  p.background_material = base.background_material;
+  if (base.boundary.radius > 0 || base.boundary.box) p.finalise(source);
+  return p;
+}
+
+}  // namespace vca::mesh
