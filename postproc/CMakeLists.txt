@@ -3,7 +3,8 @@
 vca_add_module(postproc
   SOURCES src/force.cpp src/field_sampler.cpp src/saturation.cpp
           src/nodal_field.cpp src/sweep.cpp src/sweep_report.cpp
-  PUBLIC_DEPS vca::solver nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS vca::solver
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # vca_raster (Image, Font, PNG, ticks) and vca_plot (2-D charts): shared CPU raster pieces of
 # render, design and dynamics. Self-contained in postproc/raster/ and postproc/plot/.

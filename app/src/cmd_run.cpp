@@ -92,7 +92,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   t0 = std::chrono::steady_clock::now();
   const postproc::SweepResult sweep = postproc::run_sweep(c.model, casefile::sweep_options(c));
   postproc::write_sweep_outputs(out, "sweep/", sweep);
-  const auto sweep_json = postproc::sweep_report(sweep);
+  const auto sweep_json = nlohmann::ordered_json::parse(postproc::sweep_report(sweep));
   {
     double Kmin = 1e300, Kmax = -1e300, Lmin = 1e300, Lmax = -1e300;
     for (const auto& row : sweep.rows) {

@@ -37,14 +37,14 @@ std::vector<int> concat(std::vector<int> a, const std::vector<int>& b) {
 }  // namespace
 
 SaturationAnalyzer::SaturationAnalyzer(const solver::MagnetostaticSolver& sv, const PostprocOptions& options)
-    : sv_(sv), disc_(options.disc_diameter), margin_(options.demag_margin), iron_regions_(iron_regions_of(sv)),
+    : sv_(sv), disc_(options.disc_diameter), margin_(options.demag_margin), threshold_(options.sat_threshold),
+      iron_regions_(iron_regions_of(sv)),
       magnet_regions_(magnet_regions_of(sv)),
       sampler_(sv.mesh(), concat(iron_regions_, magnet_regions_), options.spacing()) {
   const auto& mats = sv.problem().materials;
   for (const int reg : iron_regions_) {
     const auto& law = sv.laws()[static_cast<std::size_t>(reg)];
-    const auto it = mats.find(law.material);
-    knee_.push_back(options.B_knee ? *options.B_knee : (it != mats.end() ? it->second.B_knee : 1.5));
+    knee_.push_back(options.knee(mats.at(law.material)));
   }
   for (const int reg : magnet_regions_) {
     const auto& law = sv.laws()[static_cast<std::size_t>(reg)];
@@ -144,8 +144,17 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       ir.B_max_T = qmax[reg];
       ir.B_max_at = qmax_at[reg];
       const std::vector<double> avg = sampler_.disc_average(L, Babs, radius);
-      for (std::size_t i = 0; i < avg.size(); ++i)
+      double above_avg = 0;
+      for (std::size_t i = 0; i < avg.size(); ++i) {
         if (avg[i] > ir.B_avg_max_T) ir.B_avg_max_T = avg[i], ir.B_avg_max_at = sampler_.point(L.samples[i]);
+        if (avg[i] > ir.B_knee_T) above_avg += 2 * constants::pi * sampler_.point(L.samples[i]).x() * L.delta * L.delta;
+      }
+      // (T3.16)
+      ir.fraction_avg_above_knee = above_avg / vol;
+      ir.saturated = ir.fraction_avg_above_knee > threshold_;
+      if (ir.fraction_avg_above_knee > rep.sat_region_fraction || rep.sat_region.empty())
+        rep.sat_region_fraction = ir.fraction_avg_above_knee, rep.sat_region = ir.region;
+      rep.saturated = rep.saturated || ir.saturated;
       V_iron += vol;
       V_above += above;
       if (ir.B_max_T > rep.B_max_iron_T) rep.B_max_iron_T = ir.B_max_T;
@@ -194,6 +203,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
     }
   }
   rep.sat_fraction = V_iron > 0 ? V_above / V_iron : 0.0;
+  rep.sat_threshold = threshold_;
   if (rep.iron.empty()) rep.B_max_iron_T = rep.B_avg_max_iron_T = nan;
   rep.Bm_min_T = rep.Hm_min_A_per_m = nan;
   for (const auto& mr : rep.magnets) {

@@ -98,6 +98,22 @@ class WorkerPool {
   std::vector<std::unique_ptr<Worker>> all_;
 };
 
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+SweepRow failed_row(double x, double I, int status, const std::string& reason) {
+  SweepRow r;
+  r.x = x;
+  r.I = I;
+  r.status = status;
+  r.reason = reason;
+  for (double* v : {&r.F_lorentz, &r.F_stress, &r.F_stress_raw, &r.F_virtual, &r.K, &r.psi, &r.L_inc, &r.L_app,
+                    &r.coenergy, &r.energy})
+    *v = nan;
+  r.sat.B_max_iron_T = r.sat.B_avg_max_iron_T = r.sat.sat_fraction = r.sat.Bm_min_T = r.sat.Hm_min_A_per_m = nan;
+  r.sat.sat_region_fraction = nan;
+  return r;
+}
+
 std::string where(double x, double I) { return fmt::format("sweep at x = {:.6g} mm, I = {:.6g} A", x / units::mm, I); }
 
 }  // namespace
@@ -239,7 +255,10 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
     res.A.assign(nx * nI, Eigen::VectorXd());
     res.iron_element_B.assign(nx * nI, {});
   }
-  WorkerPool pool(p0, m, res.solver_options);
+  // Workers report a failed position instead of throwing (the row is marked, the sweep goes on).
+  solver::SolverOptions worker_options = res.solver_options;
+  worker_options.newton.error_on_nonconvergence = false;
+  WorkerPool pool(p0, m, worker_options);
   Progress progress(fmt::format("sweep {} x {}", nx, nI), options.progress ? nx * nI : 0);
 
   const auto run_block = [&](std::size_t job) {
@@ -265,14 +284,34 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
         start = &guess;
       }
       solver::Solution s;
-      try {
-        s = sv.solve(start);
-      } catch (const solver::ConvergenceError& e) {
-        throw solver::ConvergenceError(fmt::format("{}: {}", where(x, I), e.what()), e.history());
-      } catch (const InputError&) {
-        throw;
-      } catch (const SolverError& e) {
-        throw SolverError(fmt::format("{}: {}", where(x, I), e.what()));
+      SweepRow& row = res.rows[k * nx + i];
+      const bool forced = std::find(options.fail_rows_for_testing.begin(), options.fail_rows_for_testing.end(),
+                                    k * nx + i) != options.fail_rows_for_testing.end();
+      if (forced) {
+        s.converged = false;
+        s.reason = "failure injected for testing (SweepOptions::fail_rows_for_testing)";
+      } else {
+        try {
+          s = sv.solve(start);
+        } catch (const InputError&) {
+          throw;
+        } catch (const SolverError& e) {
+          s.converged = false;
+          s.reason = e.what();
+          row.status = 2;
+        }
+      }
+      if (!s.converged) {
+        // A failed position: marked, never used as a warm start; the block goes on from the last
+        // good solution.
+        const SweepRow keep = row;
+        row = failed_row(x, I, keep.status ? keep.status : 1, s.reason);
+        row.newton_iterations = static_cast<int>(s.history.size());
+        row.psi_magnet = psi_m[i];  // from the zero-current field, valid
+        row.kB_exact = kB_exact[i];
+        log::warn("{}: {} (row marked, the sweep goes on)", where(x, I), first_line(s.reason));
+        progress.tick();
+        continue;
       }
       const solver::SolveTimings& st = sv.timings();
       w->t.solve += since(ts);
@@ -282,7 +321,6 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       const double st_assembly = st.assembly, st_factorization = st.factorization;
 
       RowTimings rt;
-      SweepRow& row = res.rows[k * nx + i];
       row = evaluate_row(sv, s, sol0.A, setup.coil, setup.sign, analyzer, free_air, po, &rt);
       row.x = x;
       row.psi_magnet = psi_m[i];
@@ -316,7 +354,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       SweepRow& row = res.rows[k * nx + i];
       row.F_virtual = Fv[i];
       row.kB = kB[i];
-      row.K = row.I != 0 ? row.F_lorentz / row.I : row.kB_exact;
+      if (row.I == 0) row.K = row.kB_exact;  // (T3.8): the limit of F/I (evaluate_row gives F/I otherwise)
     }
   }
   for (const auto& row : res.rows)

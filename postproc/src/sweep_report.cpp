@@ -1,6 +1,8 @@
 // table.csv and sweep.json of a sweep (issue 4; column and key names are a contract).
 #include <vca/postproc/sweep.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <vca/common/units.hpp>
 #include <vca/solver/blas_info.hpp>
 
@@ -20,7 +22,7 @@ const std::vector<std::string> columns = {
     "K_N_per_A",      "psi_Wb",       "L_inc_mH",          "L_app_mH",         "kB_Vs_per_m",
     "B_max_iron_T",   "B_avg_max_iron_T", "sat_fraction",  "psi_magnet_Wb",    "kB_exact_Vs_per_m",
     "coenergy_J",     "energy_J",     "newton_iterations", "Bm_min_T",         "Hm_min_kA_per_m",
-    "demag_ok",       "F_stress_raw_N"};
+    "demag_ok",       "F_stress_raw_N", "saturated",      "sat_region_fraction", "status"};
 
 std::vector<double> row_values(const SweepRow& r) {
   return {r.x / mm,
@@ -44,7 +46,10 @@ std::vector<double> row_values(const SweepRow& r) {
           r.sat.Bm_min_T,
           r.sat.Hm_min_A_per_m / units::kA_per_m,
           r.sat.demag_ok ? 1.0 : 0.0,
-          r.F_stress_raw};
+          r.F_stress_raw,
+          r.ok() ? (r.sat.saturated ? 1.0 : 0.0) : std::numeric_limits<double>::quiet_NaN(),
+          r.sat.sat_region_fraction,
+          static_cast<double>(r.status)};
 }
 
 // NaN is not valid JSON: null instead.
@@ -83,7 +88,8 @@ CsvTable sweep_table(const SweepResult& r, std::size_t k) {
   return t;
 }
 
-nlohmann::ordered_json sweep_report(const SweepResult& r) {
+namespace {
+nlohmann::ordered_json sweep_json(const SweepResult& r) {
   nlohmann::ordered_json j;
   j["case"] = r.case_name;
   j["case_file"] = r.case_file;
@@ -236,8 +242,40 @@ nlohmann::ordered_json sweep_report(const SweepResult& r) {
   }
   summary["demag_ok"] = demag_ok;
   j["summary"] = summary;
+
+  // (T3.16) The one saturation verdict over the sweep: saturated if any solved position is.
+  {
+    const SweepRow* worst = nullptr;
+    std::size_t n_sat = 0;
+    for (const auto& row : r.rows) {
+      if (!row.ok() || row.sat.iron.empty()) continue;
+      n_sat += row.sat.saturated ? 1 : 0;
+      if (!worst || row.sat.sat_region_fraction > worst->sat.sat_region_fraction) worst = &row;
+    }
+    nlohmann::ordered_json v;
+    v["saturated"] = n_sat > 0;
+    v["threshold"] = r.post.sat_threshold;
+    v["positions_saturated"] = n_sat;
+    v["worst_region"] = worst ? nlohmann::ordered_json(worst->sat.sat_region) : nlohmann::ordered_json();
+    v["worst_x_mm"] = worst ? num(worst->x / mm) : nlohmann::ordered_json();
+    v["worst_I_A"] = worst ? num(worst->I) : nlohmann::ordered_json();
+    v["worst_fraction"] = worst ? num(worst->sat.sat_region_fraction) : nlohmann::ordered_json();
+    v["definition"] = "an iron region is saturated when more than `threshold` of its volume has a disc-averaged "
+                      "|B| above its material's knee (docs/theory.md T3.16); the pointwise maximum never decides";
+    j["saturation"] = {{"verdict", v}};
+  }
+  // Failed positions (status != 0): the sweep went on without them.
+  nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+  for (const auto& row : r.rows)
+    if (!row.ok())
+      failed.push_back({{"x_mm", row.x / mm}, {"I_A", row.I}, {"status", row.status}, {"reason", row.reason}});
+  j["failed"] = failed;
+  j["positions_failed"] = failed.size();
   return j;
 }
+}  // namespace
+
+std::string sweep_report(const SweepResult& r) { return sweep_json(r).dump(2) + "\n"; }
 
 void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r) {
   out.write(prefix + "table.csv", [&](std::ostream& os) { write_csv(os, sweep_table(r)); });
@@ -245,7 +283,7 @@ void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepR
     for (std::size_t k = 0; k < r.currents.size(); ++k)
       out.write(prefix + "table_I" + std::to_string(k + 1) + ".csv",
                 [&](std::ostream& os) { write_csv(os, sweep_table(r, k)); });
-  out.write_text(prefix + "sweep.json", sweep_report(r).dump(2) + "\n");
+  out.write_text(prefix + "sweep.json", sweep_report(r));
 }
 
 }  // namespace vca::postproc

@@ -223,6 +223,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
   Eigen::VectorXd r0;
   sys.residual(x, r0);
   const double scale = r0.norm();
+  const bool strict = m.options.newton.error_on_nonconvergence;
 
   Solution sol;
   sol.order = m.mesh.order;
@@ -233,6 +234,16 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
       throw SolverError(fmt::format("initial guess has {} nodal values, the mesh has {} nodes",
                                     initial_guess->A.size(), m.mesh.nodes.size()));
     for (std::size_t k = 0; k < n; ++k) x[static_cast<Eigen::Index>(k)] = initial_guess->A[m.dofs.node[k]];
+  }
+  if (!std::isfinite(scale)) {
+    // J or N so large that the load overflows: no answer exists in double precision.
+    const std::string why = fmt::format("the load vector is not finite (|F| = {}): a current density or turn "
+                                        "count beyond the range of double precision", scale);
+    if (strict) throw SolverError("magnetostatic solve: " + why);
+    sol.converged = false;
+    sol.reason = why;
+    sol.A = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.mesh.nodes.size()));
+    return sol;
   }
   if (!(scale > 0)) {
     // No load at all: A = the boundary values is the solution (zero field or the imposed one).
@@ -245,13 +256,25 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
     tm.post = seconds_since(t0);
     return sol;
   }
-  const NewtonResult res = newton_solve(sys, x, scale, m.options.newton);
+  NewtonResult res;
+  try {
+    res = newton_solve(sys, x, scale, m.options.newton);
+  } catch (const InputError&) {
+    throw;
+  } catch (const SolverError& e) {
+    if (strict) throw;
+    // Not factorisable (T2.23): report, with the last iterate.
+    res.converged = false;
+    res.reason = e.what();
+  }
   log::debug("newton ({} unknowns, {}):\n{}", n, res.converged ? "converged" : "NOT converged",
              format_history(res.history));
-  if (!res.converged)
+  if (!res.converged && strict)
     throw ConvergenceError(fmt::format("magnetostatic solve ({} unknowns): {}\n{}", n, res.reason,
                                        format_history(res.history)),
                            res.history);
+  sol.converged = res.converged;
+  if (!res.converged) sol.reason = res.reason;
   m.expand(x, sol.A);
   sol.history = res.history;
   sol.newton_iterations = static_cast<int>(res.history.size());

@@ -141,6 +141,35 @@ TEST(Sweep, GenericCaseWithoutIronOrMagnet) {
   EXPECT_TRUE(std::isnan(row.F_virtual));  // one position
   EXPECT_TRUE(std::isnan(row.sat.B_max_iron_T));
   EXPECT_NEAR(row.L_inc, 2 * row.energy, 1e-9 * row.L_inc);  // I = 1 A
-  const nlohmann::ordered_json j = sweep_report(r);
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(sweep_report(r));
   EXPECT_TRUE(j["summary"]["worst_saturation"].is_null());
+}
+
+TEST(Sweep, AFailedPositionIsMarkedAndTheSweepGoesOn) {
+  // Issue 11: one position fails (test hook); the others are solved exactly as without the
+  // failure except that the failed one is not a warm start.
+  SweepOptions so;
+  so.x = {10e-3, 10.5e-3, 11e-3};
+  so.progress = false;
+  so.fail_rows_for_testing = {1};
+  const SweepResult r = run_sweep(test::paper_case().model, so);
+  ASSERT_EQ(r.rows.size(), 3u);
+  EXPECT_EQ(r.failed(), 1u);
+  EXPECT_EQ(r.rows[1].status, 1);
+  EXPECT_NE(r.rows[1].reason.find("injected"), std::string::npos);
+  EXPECT_TRUE(std::isnan(r.rows[1].F_lorentz));
+  EXPECT_TRUE(r.rows[0].ok() && r.rows[2].ok());
+  SweepOptions ref = so;
+  ref.fail_rows_for_testing.clear();
+  const SweepResult q = run_sweep(test::paper_case().model, ref);
+  for (std::size_t i : {0u, 2u}) EXPECT_NEAR(r.rows[i].F_lorentz, q.rows[i].F_lorentz, 1e-8 * std::abs(q.rows[i].F_lorentz));
+  const CsvTable t = sweep_table(r);
+  const int cs = t.column("status");
+  ASSERT_GE(cs, 0);
+  EXPECT_EQ(t.rows[1][static_cast<std::size_t>(cs)], 1.0);
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(sweep_report(r));
+  ASSERT_EQ(j["failed"].size(), 1u);
+  EXPECT_DOUBLE_EQ(j["failed"][0]["x_mm"].get<double>(), 10.5);
+  EXPECT_EQ(j["positions_failed"].get<int>(), 1);
+  EXPECT_TRUE(j["saturation"]["verdict"].contains("saturated"));
 }

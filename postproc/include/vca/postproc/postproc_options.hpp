@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include <vca/mesh/material_spec.hpp>
+
 
 namespace vca::postproc {
 
@@ -23,6 +25,9 @@ struct PostprocOptions {
   /// Thickness of the air band around the moving part in which the stress-tensor weight falls
   /// from 1 to 0 [m]; 0 = all the connected air (FEMM's choice). (T3.4)
   double stress_band = 3e-3;
+  /// Saturation verdict (T3.16): an iron region is saturated when more than this fraction of its
+  /// volume has a disc-averaged |B| above the knee [-]. 0.1: docs/theory.md (T3.16).
+  double sat_threshold = 0.1;
   /// Demagnetisation margin: the magnet passes if H.d >= (1 - margin) H_knee everywhere
   /// (disc-averaged) [-]. (T3.13)
   double demag_margin = 0.1;
@@ -38,6 +43,9 @@ struct PostprocOptions {
   /// Sweep: worker threads; 0 = vca::default_thread_count() (VCA_THREADS or the cores).
   unsigned threads = 0;
 
+  /// The saturation knee of an iron material [T]: B_knee if set, else the material's own. The one
+  /// knee of vca: the verdict, the saturation map and the renderer all use it.
+  double knee(const mesh::MaterialSpec& m) const { return B_knee ? *B_knee : m.B_knee; }
   /// The lattice spacing actually used [m].
   double spacing() const { return sample_spacing > 0 ? sample_spacing : disc_diameter / 8; }
 };

@@ -7,6 +7,10 @@
 //                      fixed sampling lattice (T3.10)
 //   disc average       |B| averaged over discs of diameter D in the r-z plane (region-restricted,
 //                      area-weighted) centred on every lattice point, and its maximum (T3.11)
+//   verdict            (T3.16) an iron region is saturated when the volume fraction of it whose
+//                      disc-averaged |B| exceeds the knee is above PostprocOptions::sat_threshold;
+//                      the design is saturated when any iron region is. This is the one saturation
+//                      verdict of vca (solve, render, sweep, verify)
 //   magnet             minimum of B.d (d the magnetisation direction), disc-averaged the same way,
 //                      with its location; H.d there against the material's knee H_knee with a
 //                      margin (T3.13)
@@ -31,6 +35,9 @@ struct IronRegionReport {
   double B_avg_max_T = 0;           ///< maximum of the disc-averaged |B| (T3.11)
   mesh::Point B_avg_max_at{0, 0};   ///< disc centre [m]
   double B_mean_T = 0;              ///< volume mean of |B| over the region [T]
+  /// (T3.16) volume fraction of the region whose disc-averaged |B| exceeds the knee [-]
+  double fraction_avg_above_knee = 0;
+  bool saturated = false;           ///< (T3.16) fraction_avg_above_knee > threshold
 };
 
 struct MagnetReport {
@@ -55,6 +62,12 @@ struct SaturationReport {
   double B_avg_max_iron_T = 0;      ///< max over iron regions of the disc-averaged maximum
   std::string B_avg_max_region;     ///< where
   double sat_fraction = 0;          ///< iron volume above its knee / all iron volume (T3.10)
+  /// The saturation verdict (T3.16): any iron region saturated; the worst region (largest
+  /// fraction_avg_above_knee) and its fraction; the threshold used.
+  bool saturated = false;
+  std::string sat_region;
+  double sat_region_fraction = 0;
+  double sat_threshold = 0;
   double Bm_min_T = 0;              ///< min over magnets of Bd_avg_min_T (NaN without magnets)
   double Hm_min_A_per_m = 0;        ///< H.d at that point (NaN without magnets)
   bool demag_ok = true;
@@ -81,7 +94,7 @@ class SaturationAnalyzer {
 
  private:
   const solver::MagnetostaticSolver& sv_;
-  double disc_ = 1e-3, margin_ = 0.1;
+  double disc_ = 1e-3, margin_ = 0.1, threshold_ = 0.1;
   std::vector<int> iron_regions_, magnet_regions_;
   std::vector<double> knee_;  ///< per iron region (aligned with iron_regions_)
   std::vector<Eigen::Vector2d> direction_;  ///< per magnet region

@@ -18,7 +18,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <vca/common/csv.hpp>
 #include <vca/common/output_dir.hpp>
@@ -41,6 +40,9 @@ struct SweepOptions {
   bool keep_solutions = false;   ///< keep A of every row (renderer, tests)
   solver::SolverOptions solver;  ///< the case's [solver]
   PostprocOptions post;          ///< the case's [postproc]
+  /// Test hook: rows (current-major index) whose solve is reported failed (status 1) without
+  /// solving, to prove that a sweep survives a failed position.
+  std::vector<std::size_t> fail_rows_for_testing;
 };
 
 /// One row of table.csv: one position at one current. SI (the CSV converts).
@@ -61,7 +63,13 @@ struct SweepRow {
   double coenergy = 0;           ///< W' [J] (T2.26)
   double energy = 0;             ///< W [J]
   int newton_iterations = 0;
+  /// 0 = solved; 1 = Newton did not converge; 2 = the solver failed otherwise (a Jacobian that is
+  /// not positive definite, a non-finite load). A failed row keeps x and I, every value is NaN,
+  /// and `reason` says why (sweep.json "failed").
+  int status = 0;
+  std::string reason;
   SaturationReport sat;
+  bool ok() const { return status == 0; }
 };
 
 /// Wall-clock split summed over all positions and threads [s] (thread-seconds).
@@ -91,14 +99,20 @@ struct SweepResult {
   std::vector<std::vector<double>> iron_element_B;  ///< per row if keep_solutions (saturation map)
   Eigen::VectorXd A_magnet;        ///< the solution with the coil's current zero
 
+  std::size_t failed() const {
+    std::size_t n = 0;
+    for (const auto& r : rows) n += r.ok() ? 0 : 1;
+    return n;
+  }
   const SweepRow& row(std::size_t current_index, std::size_t x_index) const {
     return rows[current_index * x.size() + x_index];
   }
 };
 
 /// Run the sweep of @p model. Throws InputError (no coil, moving regions, positions outside the
-/// stroke, bad options) and SolverError/ConvergenceError (with the position and current in the
-/// message).
+/// stroke, bad options) and SolverError/ConvergenceError when the field with the coil's current
+/// zero cannot be solved (nothing usable then). A position that fails is marked in its row
+/// (SweepRow::status, reason) and the sweep goes on; SweepResult::failed() counts them.
 SweepResult run_sweep(const mesh::Model& model, const SweepOptions& options);
 
 /// table.csv of every row (columns with units: x_mm, I_A, F_lorentz_N, ...; docs/case-format.md).
@@ -106,7 +120,7 @@ CsvTable sweep_table(const SweepResult& r);
 /// The rows of one current only (x strictly increasing, as `vca simulate --tables` reads it).
 CsvTable sweep_table(const SweepResult& r, std::size_t current_index);
 /// sweep.json: case, mesh and solver settings, wall time, per-position Newton iterations, summary.
-nlohmann::ordered_json sweep_report(const SweepResult& r);
+std::string sweep_report(const SweepResult& r);  ///< JSON text
 /// `<prefix>table.csv`, `<prefix>sweep.json`, and with several currents also
 /// `<prefix>table_I<k>.csv` (k = 1, 2, ...: one current each, for `vca simulate --tables`).
 void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r);

@@ -28,6 +28,11 @@ struct NewtonOptions {
   double rtol_update = 1e-6;    ///< |alpha dx|_inf / |x|_inf
   bool line_search = true;
   int max_line_search = 12;     ///< residual evaluations per line search
+  /// As DOLFINx's NewtonSolver::error_on_nonconvergence: true = MagnetostaticSolver::solve throws
+  /// ConvergenceError (or SolverError for a Jacobian that cannot be factorised); false = it
+  /// returns the last iterate with Solution::converged = false and the reason, and the caller
+  /// decides (a sweep marks the position and goes on).
+  bool error_on_nonconvergence = true;
 };
 
 /// One Newton iteration, as reported to callers and logs.

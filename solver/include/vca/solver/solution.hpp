@@ -1,6 +1,7 @@
 #pragma once
 // The result of one magnetostatic solve (docs/theory.md section 2).
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,6 +18,11 @@ struct Solution {
   /// Per element: volume average of the secant reluctivity |H|/|B| over its quadrature points
   /// [m/H], and mu_r = nu0 / nu [-] (shell elements: the base material's value).
   std::vector<double> nu_element, mu_r_element;
+  /// Status (NewtonOptions::error_on_nonconvergence = false): converged, else why not (no
+  /// convergence, a Jacobian that is not positive definite, a non-finite load); A is then the
+  /// last iterate and must not be used as an answer.
+  bool converged = true;
+  std::string reason;
   std::vector<NewtonStep> history;  ///< one entry per Newton iteration
   int newton_iterations = 0;
   double final_residual = 0;        ///< |R| / |R_ref| at A (T2.25)
