@@ -1,4 +1,6 @@
 # One gtest executable per module (tests/<module>/test_*.cpp), labels unit | case | slow.
+# support/: fixtures shared between the folders (vca_test_support) and case_check (cases/).
+add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(mesh)
 add_subdirectory(solver)

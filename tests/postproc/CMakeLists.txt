@@ -1,10 +1,10 @@
 # Post-processing tests (issue 4): label unit (fast, also run under ASan+UBSan) unless stated.
 vca_add_gtest(test_postproc
   SOURCES test_force.cpp test_inductance.cpp test_saturation.cpp test_nodal.cpp test_sweep.cpp
-  DEPS vca::postproc)
+  DEPS vca::postproc vca::test_support)
 vca_add_gtest(test_postproc_slow
   SOURCES test_convergence.cpp
-  DEPS vca::postproc
+  DEPS vca::postproc vca::test_support
   LABEL slow)
 
 # Rendering (issue 5): vca_render. demo_field.cpp (bench/) is the analytic demo field, checked

@@ -1,0 +1,14 @@
+#include <vca/test_support/cases.hpp>
+
+#include <vca/mesh/case_file.hpp>
+
+namespace vca::test {
+
+std::filesystem::path source_path(const std::string& rel) { return std::filesystem::path(VCA_SOURCE_DIR) / rel; }
+
+mesh::Problem case_problem(const std::string& rel) {
+  const auto c = mesh::load_case(source_path("cases") / rel);
+  return c.problem_at(c.default_x());
+}
+
+}  // namespace vca::test
