@@ -3,4 +3,4 @@
 vca_add_gtest(test_solver
   SOURCES test_meshes.cpp test_quadrature.cpp test_bh_curve.cpp test_kernels.cpp test_sparse_cholesky.cpp
           test_convergence.cpp test_analytic.cpp test_nonlinear.cpp test_solver_options.cpp
-  DEPS vca::solver)
+  DEPS vca::solver vca::test_support)
