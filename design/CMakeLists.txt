@@ -5,6 +5,6 @@ vca_add_module(design
   SOURCES src/nondominated.cpp src/hypervolume.cpp src/variation.cpp src/nsga2.cpp
           src/test_problems.cpp
           src/circuit.cpp src/cvca_problem.cpp src/cvca_front.cpp src/paper_check.cpp
-          src/settings.cpp src/candidate.cpp src/optimize.cpp
+          src/settings.cpp src/candidate.cpp src/candidate_geometry.cpp src/optimize.cpp
   PUBLIC_DEPS vca::mesh
   PRIVATE_DEPS vca::plot nlohmann_json::nlohmann_json)

@@ -1,4 +1,5 @@
 #include <vca/design/candidate.hpp>
+#include <vca/design/candidate_geometry.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -36,9 +37,10 @@ StatorSizing size_stator(const DesignSettings& s, const CircuitGeometry& geo, do
   StatorSizing st;
   st.Phi = Phi;
   const double Bl = s.B_limit;
-  st.x1 = Phi / (2.0 * pi * geo.r * Bl);
+  const double Phi_s = Phi * s.stator_safety_factor;  // sized flux: B <= B_lim / factor
+  st.x1 = Phi_s / (2.0 * pi * geo.r * Bl);
   const double ri = geo.r + geo.g;
-  st.x2 = std::sqrt(ri * ri + Phi / (pi * Bl)) - ri;
+  st.x2 = std::sqrt(ri * ri + Phi_s / (pi * Bl)) - ri;
   st.x3 = std::max(st.x1, s.spec.s - geo.l_m);
   if (round_up_mm) {
     auto up = [](double x) { return std::ceil(x / units::mm - 1e-9) * units::mm; };
@@ -172,27 +174,22 @@ RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   return rd;
 }
 
+// The template's fields (the case's magnetisation, current direction, c_in, x and the
+// optimisation's c, s, N, materials: candidate_template) with the design's geometry and stator,
+// unsnapped. candidate_geometry() is the same assembly after snapping.
 mesh::CvcaParams to_cvca_params(const DesignSettings& s, const CircuitGeometry& geo, const StatorSizing& st) {
-  mesh::CvcaParams p;
+  mesh::CvcaParams p = candidate_template(s).base;
   p.r = geo.r;
   p.g = geo.g;
   p.r_m = geo.r_m;
   p.l_m = geo.l_m;
   p.l = geo.l;
-  p.c = s.spec.c;
-  p.c_in = 0.5 * s.spec.c;
-  p.s = s.spec.s;
-  p.N = s.spec.N;
   p.J = geo.J;
   p.I = 0;
   p.current_given = false;
   p.x1 = st.x1;
   p.x2 = st.x2;
   p.x3 = st.x3;
-  p.x = 0;
-  p.core_material = s.core_material;
-  p.magnet_material = s.magnet_material;
-  p.coil_material = s.coil_material;
   return p;
 }
 

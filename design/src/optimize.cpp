@@ -82,10 +82,14 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
 
   res.selected = select_index(s, f);
   res.rounded = round_design(s, res.front[res.selected].design);
-  const CircuitGeometry& geo = res.rounded.geo;
-  const double B_m_for_flux = s.round_to_mm ? res.rounded.at_required_J.B_m : s.spec.B_m;
-  res.cvca_stator = size_stator(s, geo, stator_flux(s, geo.r_m, B_m_for_flux), s.round_to_mm);
-  res.cvca = to_cvca_params(s, geo, res.cvca_stator);
+  // The [cvca] by the one candidate mapping (candidate_geometry.hpp): the case's magnetisation,
+  // current direction, c_in and x; the stator by the flux rule, whole millimetres when rounding.
+  CandidateTemplate tmpl = candidate_template(s);
+  if (s.round_to_mm) tmpl.stator_grid = units::mm;
+  const CandidateGeometry cg = candidate_geometry(s, tmpl, res.rounded.geo);
+  res.cvca_stator = cg.stator;
+  res.cvca = cg.cvca;
+  res.cvca_warnings = cg.warnings;
   res.table3 = check_table3(s.spec, s.line, s.bounds);
   return res;
 }
@@ -142,7 +146,8 @@ nlohmann::json cvca_json(const mesh::CvcaParams& p) {
           {"N", p.N},               {"J_A_per_mm2", p.J / Apmm2}, {"x1_mm", p.x1 / mm},
           {"x2_mm", p.x2 / mm},     {"x3_mm", p.x3 / mm},   {"x_mm", p.x / mm},
           {"core_material", p.core_material}, {"magnet_material", p.magnet_material},
-          {"coil_material", p.coil_material}, {"R_A_mm", p.R_A() / mm}, {"L_A_mm", p.L_A() / mm}};
+          {"coil_material", p.coil_material}, {"R_A_mm", p.R_A() / mm}, {"L_A_mm", p.L_A() / mm},
+          {"magnetisation_deg", p.direction / units::deg}, {"current_direction", p.coil_sign < 0 ? "-phi" : "+phi"}};
 }
 
 const char* rule_name(SelectionRule r) {
@@ -161,20 +166,6 @@ const char* family_name(FamilyRule r) {
 }
 
 }  // namespace
-
-std::string cvca_toml_text(const mesh::CvcaParams& p) {
-  auto num = [](double v) { return fmt::format("{:.6g}", v); };
-  std::string s = "[cvca]\n";
-  s += fmt::format("r_mm = {}\ng_mm = {}\nr_m_mm = {}\nl_m_mm = {}\nl_mm = {}\n", num(p.r / mm),
-                   num(p.g / mm), num(p.r_m / mm), num(p.l_m / mm), num(p.l / mm));
-  s += fmt::format("c_mm = {}\nc_in_mm = {}\ns_mm = {}\nN = {}\nJ_A_per_mm2 = {}\n", num(p.c / mm),
-                   num(p.c_in / mm), num(p.s / mm), num(p.N), num(p.J / Apmm2));
-  s += fmt::format("x1_mm = {}\nx2_mm = {}\nx3_mm = {}\nx_mm = {}\n", num(p.x1 / mm), num(p.x2 / mm),
-                   num(p.x3 / mm), num(p.x / mm));
-  s += fmt::format("core_material = \"{}\"\nmagnet_material = \"{}\"\ncoil_material = \"{}\"\n", p.core_material,
-                   p.magnet_material, p.coil_material);
-  return s;
-}
 
 std::string optimize_json_text(const OptimizeResult& res) {
   const auto& s = res.settings;
@@ -239,6 +230,7 @@ std::string optimize_json_text(const OptimizeResult& res) {
                            {"note", rd.note}};
   j["cvca"] = cvca_json(res.cvca);
   j["cvca_toml"] = cvca_toml_text(res.cvca);
+  j["cvca_warnings"] = res.cvca_warnings;
   j["stator"] = {{"Phi_Wb", res.cvca_stator.Phi},
                  {"flux", s.stator_flux == StatorFlux::Remanence ? "remanence B_r pi r_m^2" : "working point B_m pi r_m^2"},
                  {"B_core_T", res.cvca_stator.B_core},

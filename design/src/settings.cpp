@@ -56,6 +56,7 @@ DesignSettings read_design_settings(const toml::table& root, const std::string& 
   DesignSettings s;
   s.file = file;
   if (cvca) {
+    s.case_cvca = *cvca;
     s.spec.N = cvca->N;
     s.magnet_material = cvca->magnet_material;
     s.core_material = cvca->core_material;

@@ -166,9 +166,11 @@ TEST(OptimizeOutputs, CvcaSectionLoadsAsACase) {
   const auto& p = *c.cvca;
   for (auto [a, b] : {std::pair{p.r, r.cvca.r}, {p.g, r.cvca.g}, {p.r_m, r.cvca.r_m}, {p.l_m, r.cvca.l_m},
                       {p.l, r.cvca.l}, {p.c, r.cvca.c}, {p.s, r.cvca.s}, {p.x1, r.cvca.x1}, {p.x2, r.cvca.x2},
-                      {p.x3, r.cvca.x3}, {p.J, r.cvca.J}, {p.N, r.cvca.N}})
-    EXPECT_NEAR(a, b, 1e-6 * std::abs(b));
+                      {p.x3, r.cvca.x3}, {p.J, r.cvca.J}, {p.N, r.cvca.N}, {p.c_in, r.cvca.c_in},
+                      {p.x, r.cvca.x}, {p.direction, r.cvca.direction}, {p.coil_sign, r.cvca.coil_sign}})
+    EXPECT_NEAR(a, b, 1e-12 * std::abs(b));
   // The coil current of the loaded case is the rounded design's (T5.11).
   EXPECT_NEAR(p.current(), r.rounded.at_required_J.i_w, 1e-6 * r.rounded.at_required_J.i_w);
   fs::remove_all(dir);
 }
+

@@ -13,11 +13,12 @@
 
 namespace vca::design {
 
-/// Stator thicknesses sized so that the flux Phi stays below B_limit in the iron (T5.30).
+/// Stator thicknesses sized so that the flux stator_safety_factor x Phi stays below B_limit in
+/// the iron (T5.30).
 struct StatorSizing {
-  double Phi = 0;          ///< flux the stator is sized for [Wb]
-  double x1 = 0;           ///< bottom plate thickness [m]: Phi / (2 pi r B_lim)
-  double x2 = 0;           ///< shell thickness [m]: sqrt((r+g)^2 + Phi/(pi B_lim)) - (r+g)
+  double Phi = 0;          ///< magnet flux [Wb]; x1, x2 carry k Phi, k = stator_safety_factor
+  double x1 = 0;           ///< bottom plate thickness [m]: k Phi / (2 pi r B_lim)
+  double x2 = 0;           ///< shell thickness [m]: sqrt((r+g)^2 + k Phi/(pi B_lim)) - (r+g)
   double x3 = 0;           ///< lower yoke height [m]: max(x1, s - l_m)
   double B_core = 0;       ///< axial flux density in the core of radius r: Phi / (pi r^2) [T]
   double R_A = 0, L_A = 0; ///< outer radius and total height [m]
@@ -50,8 +51,10 @@ struct RoundedDesign {
 };
 RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d);
 
-/// The [cvca] geometry of a design: geometry @p geo, stator @p st, the settings' c (split c/2
-/// inside and outside), s, N and materials, the coil at x = 0.
+/// The [cvca] geometry of a design, unsnapped: geometry @p geo, stator @p st, everything else
+/// from candidate_template(s) (the case's magnetisation, current direction, c_in and x; the
+/// settings' c, s, N and materials). Prefer candidate_geometry() (candidate_geometry.hpp), which
+/// also snaps and sizes the stator; this is its assembly step without snapping.
 mesh::CvcaParams to_cvca_params(const DesignSettings& s, const CircuitGeometry& geo, const StatorSizing& st);
 
 /// The geometry of an evaluated (inverse-model) design.

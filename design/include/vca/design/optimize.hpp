@@ -8,6 +8,7 @@
 
 #include <vca/common/output_dir.hpp>
 #include <vca/design/candidate.hpp>
+#include <vca/design/candidate_geometry.hpp>
 #include <vca/design/nsga2.hpp>
 #include <vca/design/paper_check.hpp>
 #include <vca/design/settings.hpp>
@@ -30,7 +31,8 @@ struct OptimizeResult {
   std::size_t selected = 0;              ///< index into front
   RoundedDesign rounded;                 ///< the selected design after rounding (T5.33)
   StatorSizing cvca_stator;              ///< stator of the [cvca] geometry
-  mesh::CvcaParams cvca;                 ///< the selected design as a [cvca] geometry
+  mesh::CvcaParams cvca;                 ///< the selected design as a [cvca] geometry (candidate_geometry)
+  std::vector<std::string> cvca_warnings; ///< the candidate mapping's warnings for it
   Table3Check table3;
   double wall_s = 0;                     ///< optimiser wall time [s]
 };
@@ -46,7 +48,6 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res);
 /// Stage pareto.csv, optimize.json and pareto.png in @p out under @p prefix (the caller commits).
 void write_optimize_outputs(const OptimizeResult& res, OutputDir& out, const std::string& prefix = "");
 
-/// The [cvca] section text (case-file units) of @p p.
-std::string cvca_toml_text(const mesh::CvcaParams& p);
+// cvca_toml_text(p), the [cvca] section text of a geometry: candidate_geometry.hpp.
 
 }  // namespace vca::design

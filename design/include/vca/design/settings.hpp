@@ -3,6 +3,7 @@
 // unit and defaults to the paper's value (sections 2.1-2.2, Tables 1-2). Converted to SI here.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <toml++/toml.h>
@@ -47,6 +48,12 @@ struct DesignSettings {
   std::string coil_material = "copper";
   double B_limit = 1.5;           ///< flux-density limit of the stator iron [T]
   StatorFlux stator_flux = StatorFlux::Remanence;
+  /// The stator is sized for this multiple of the flux (T5.30): plate and shell at
+  /// B_limit / stator_safety_factor. Case key (proposed): [design] stator_safety_factor, >= 1.
+  double stator_safety_factor = 1.0;
+  /// The case's [cvca], if it has one: the template of every candidate geometry (magnetisation,
+  /// current direction, c_in, x), candidate_template() in candidate_geometry.hpp.
+  std::optional<mesh::CvcaParams> case_cvca;
   SelectionRule selection = SelectionRule::Knee;
   std::array<double, 3> select_near{15e-3, 5e-3, 15e-3};  ///< (r, g, r_m) [m]
   bool round_to_mm = true;        ///< manufacturing rounding of the selected design (paper, Table 3)
