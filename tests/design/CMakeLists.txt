@@ -5,5 +5,5 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_image decodes pareto.
 vca_add_gtest(test_design
   SOURCES test_hypervolume.cpp test_nondominated.cpp test_variation.cpp test_nsga2.cpp
           test_circuit.cpp test_cvca_problem.cpp test_settings.cpp test_candidate.cpp
-          test_optimize.cpp test_candidate_geometry.cpp
+          test_optimize.cpp test_candidate_geometry.cpp test_pareto_csv.cpp
   DEPS vca::design PkgConfig::STB nlohmann_json::nlohmann_json)

@@ -17,6 +17,7 @@
 #include <vca/common/error.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/design/optimize.hpp>
+#include <vca/design/pareto_csv.hpp>
 #include <vca/mesh/case_file.hpp>
 
 using namespace vca::design;
@@ -174,3 +175,33 @@ TEST(OptimizeOutputs, CvcaSectionLoadsAsACase) {
   fs::remove_all(dir);
 }
 
+TEST(OptimizeOutputs, ParetoCsvReadsBackAndEveryRowMaps) {
+  // read_pareto_csv gives back the front of the run; every row through the candidate mapping is
+  // a buildable [cvca] whose stator is the row's (exact) one to within the 1 um snapping.
+  const auto& r = result();
+  const auto dir = temp_dir("readback");
+  {
+    vca::OutputDir out(dir);
+    write_optimize_outputs(r, out);
+    out.commit();
+  }
+  const auto rows = read_pareto_csv(dir / "pareto.csv");
+  ASSERT_EQ(rows.size(), r.front.size());
+  EXPECT_EQ(selected_row(rows), r.selected);
+  const auto& s = r.settings;
+  const CandidateTemplate t = candidate_template(s);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& d = r.front[i].design;
+    EXPECT_NEAR(rows[i].r, d.r, 1e-9 * d.r);
+    EXPECT_NEAR(rows[i].g, d.g, 1e-9 * d.g);
+    EXPECT_NEAR(rows[i].J, d.var.J, 1e-9 * d.var.J);
+    const auto cg = candidate_geometry(s, t, rows[i].geometry());
+    EXPECT_NO_THROW(cg.cvca.validate("test")) << i;
+    // The rule on the snapped geometry (r, r_m within 0.5 um) then up to the grid: within a few um
+    // of the row's exact stator.
+    EXPECT_NEAR(cg.cvca.x1, rows[i].x1, 5e-6) << i;
+    EXPECT_NEAR(cg.cvca.x2, rows[i].x2, 5e-6) << i;
+    EXPECT_GE(cg.cvca.x1, cg.rule.x1 - 1e-15) << i;
+  }
+  fs::remove_all(dir);
+}
