@@ -75,10 +75,23 @@ CandidateGeometry candidate_geometry(const DesignSettings& s, const CandidateTem
   CandidateGeometry cg;
   mesh::CvcaParams& p = cg.cvca;
   p = t.base;
-  const long long nr = G.nearest(geo.r), ng = G.nearest(geo.g), nrm = G.nearest(geo.r_m),
+  const long long warn_steps = static_cast<long long>(std::ceil(t.feature_warn / t.grid - 1e-9));
+  const long long nr = G.nearest(geo.r), ng = G.nearest(geo.g), nrm0 = G.nearest(geo.r_m),
                   nlm = G.nearest(geo.l_m), nl = G.nearest(geo.l), nc = G.nearest(t.base.c),
                   ncin = G.nearest(t.base.c_in), ns = G.nearest(t.base.s),
                   nx = std::clamp(G.nearest(t.base.x), 0LL, std::max(0LL, ns));
+  // An air ring beside the magnet thinner than the mesh size: fill it with magnet (r_m = r, the
+  // exact front's value where P < P_max, T5.29).
+  long long nrm = nrm0;
+  if (t.close_slivers && nr - nrm0 > 0 && nr - nrm0 < warn_steps) {
+    nrm = nr;
+    const double ratio = static_cast<double>(nr) * static_cast<double>(nr) /
+                         (static_cast<double>(nrm0) * static_cast<double>(nrm0));
+    cg.warnings.push_back(fmt::format(
+        "r_m raised from {} to r = {} mm: the air ring r - r_m = {} mm beside the magnet would have been a sliver "
+        "below the mesh size {} mm (magnet flux x {:.4f})", G.text(nrm0), G.text(nr), G.text(nr - nrm0),
+        mm_text(t.feature_warn), ratio));
+  }
   p.r = G.value(nr);
   p.g = G.value(ng);
   p.r_m = G.value(nrm);
@@ -124,8 +137,7 @@ CandidateGeometry candidate_geometry(const DesignSettings& s, const CandidateTem
   }
   // A flux-rule stator with x1 just above s - l_m would leave a sliver of air between the plate
   // and the coil at x = 0: raise x3 so the clearance is at least feature_warn.
-  const long long warn_steps = static_cast<long long>(std::ceil(t.feature_warn / t.grid - 1e-9));
-  if (!t.keep_stator && n3 + nlm - ns > 0 && n3 + nlm - ns < warn_steps) {
+  if (t.close_slivers && !t.keep_stator && n3 + nlm - ns > 0 && n3 + nlm - ns < warn_steps) {
     const long long old = n3;
     n3 = round_up_to_m(ns - nlm + warn_steps);
     cg.warnings.push_back(fmt::format(
@@ -201,6 +213,7 @@ CandidateGeometry case_candidate(const DesignSettings& s, const mesh::CvcaParams
   CandidateTemplate t;
   t.base = cvca;
   t.keep_stator = true;
+  t.close_slivers = false;
   t.feature_warn = feature_warn;
   CandidateGeometry cg = candidate_geometry(s, t, circuit_geometry(cvca));
   if (cvca.current_given) {  // the case's own current, exactly

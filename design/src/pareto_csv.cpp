@@ -130,11 +130,15 @@ std::size_t selected_row(const std::vector<ParetoCsvRow>& rows) {
   return rows.size();
 }
 
-// spread:K. Positions along the front: the cumulative arc length of the polyline through the rows
-// in the file's order (sorted by g), each objective normalised by its range over the rows (a
-// constant objective is left out), so r (which spans metres near g = c) does not swamp g. K
-// targets evenly spaced over [0, length]; the selected row is taken first and the target nearest
-// to it dropped; every other target takes the nearest row not yet taken (ties: lower index).
+// spread:K by farthest-point (maximin) sampling in the normalised objective space: each of r, g,
+// r_m scaled by its range over the rows (a constant objective is left out), so r (which spans
+// metres near g = c) does not swamp g. Seeds, in this order while fewer than K: the selected row,
+// the first and the last row (the front's ends, smallest and largest g); then, repeatedly, the
+// row farthest from all chosen ones (ties: lower index). Arc length along the file's order is not
+// used: the NSGA-II front is a noisy 3-D set whose rows, sorted by g, zigzag in r and r_m (520
+// reversals of r in the paper's 918 rows; the polyline is 5x longer than the front), so arc
+// length crowds the samples where the noise is. Maximin covers the front evenly whatever the
+// noise: every row lies within the smallest distance between the designs chosen after the seeds.
 std::vector<std::size_t> select_rows(const std::string& spec_in, std::size_t n, std::size_t selected,
                                      const std::vector<double>& objectives) {
   const std::string spec = trim(spec_in);
@@ -157,52 +161,45 @@ std::vector<std::size_t> select_rows(const std::string& spec_in, std::size_t n, 
     }
     if (!objectives.empty() && objectives.size() != 3 * n)
       throw std::invalid_argument("select_rows: objectives must hold 3 values per row");
-    std::vector<double> pos(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) pos[i] = static_cast<double>(i);
-    if (!objectives.empty()) {
-      double span[3];
+    std::vector<double> u;  // normalised coordinates, 3 per row (or the index when none)
+    std::size_t dim = 1;
+    if (objectives.empty()) {
+      for (std::size_t i = 0; i < n; ++i) u.push_back(static_cast<double>(i));
+    } else {
+      dim = 3;
+      u.assign(3 * n, 0.0);
       for (std::size_t k = 0; k < 3; ++k) {
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (std::size_t i = 0; i < n; ++i) {
           lo = std::min(lo, objectives[3 * i + k]);
           hi = std::max(hi, objectives[3 * i + k]);
         }
-        span[k] = hi - lo;
+        if (hi > lo)
+          for (std::size_t i = 0; i < n; ++i) u[3 * i + k] = (objectives[3 * i + k] - lo) / (hi - lo);
       }
-      std::vector<double> arc(n, 0.0);
-      for (std::size_t i = 1; i < n; ++i) {
-        double d2 = 0;
-        for (std::size_t k = 0; k < 3; ++k)
-          if (span[k] > 0) {
-            const double d = (objectives[3 * i + k] - objectives[3 * (i - 1) + k]) / span[k];
-            d2 += d * d;
-          }
-        arc[i] = arc[i - 1] + std::sqrt(d2);
-      }
-      if (arc.back() > 0) pos = arc;
     }
-    const double L = pos.back() - pos.front();
-    std::vector<double> targets;
-    if (K == 1)
-      targets.push_back(pos.front() + 0.5 * L);
-    else
-      for (std::size_t k = 0; k < K; ++k)
-        targets.push_back(pos.front() + L * static_cast<double>(k) / static_cast<double>(K - 1));
+    auto dist2 = [&](std::size_t i, std::size_t j) {
+      double d2 = 0;
+      for (std::size_t k = 0; k < dim; ++k) {
+        const double d = u[dim * i + k] - u[dim * j + k];
+        d2 += d * d;
+      }
+      return d2;
+    };
     std::vector<bool> taken(n, false);
-    if (selected < n) {
-      taken[selected] = true;
-      out.push_back(selected);
-      std::size_t drop = 0;
-      for (std::size_t k = 1; k < targets.size(); ++k)
-        if (std::abs(targets[k] - pos[selected]) < std::abs(targets[drop] - pos[selected])) drop = k;
-      targets.erase(targets.begin() + static_cast<std::ptrdiff_t>(drop));
-    }
-    for (double tg : targets) {
+    std::vector<double> near(n, std::numeric_limits<double>::infinity());  // squared distance to the chosen
+    auto take = [&](std::size_t c) {
+      taken[c] = true;
+      out.push_back(c);
+      for (std::size_t i = 0; i < n; ++i) near[i] = std::min(near[i], dist2(i, c));
+    };
+    for (std::size_t c : {selected, std::size_t{0}, n - 1})
+      if (out.size() < K && c < n && !taken[c]) take(c);
+    while (out.size() < K) {
       std::size_t best = n;
       for (std::size_t i = 0; i < n; ++i)
-        if (!taken[i] && (best == n || std::abs(pos[i] - tg) < std::abs(pos[best] - tg))) best = i;
-      taken[best] = true;
-      out.push_back(best);
+        if (!taken[i] && (best == n || near[i] > near[best])) best = i;
+      take(best);
     }
     std::sort(out.begin(), out.end());
     return out;

@@ -154,6 +154,7 @@ TEST(CandidateMapping, SnapsToTheGridWithoutSlivers) {
       for (double v : {p.r, p.g, p.r_m, p.l_m, p.l, p.c, p.c_in, p.s, p.x1, p.x2, p.x3, p.x})
         EXPECT_TRUE(on_grid(v)) << v;
       EXPECT_LE(p.r_m, p.r);
+      EXPECT_TRUE(p.r_m == p.r || p.r - p.r_m >= t.feature_warn - 1e-12) << g_mm;
       const double gap = p.x3 + p.l_m - p.s;
       EXPECT_TRUE(std::abs(gap) < 1e-12 || gap >= t.feature_warn - 1e-12) << g_mm << " " << gap;
       EXPECT_GE(p.x3, cg.rule.x3 - 1e-15);
@@ -192,7 +193,16 @@ TEST(CandidateMapping, WarnsAboutFeaturesBelowTheMeshSize) {
   auto t = candidate_template(s);
   const auto cg = candidate_geometry(s, t, geo);
   EXPECT_TRUE(has_warning(cg, "l = 0.3 mm (pole-piece thickness) is thinner than the local mesh size 0.5 mm"));
-  EXPECT_TRUE(has_warning(cg, "r - r_m = 0.1 mm (air ring beside the magnet)"));
+  // The 0.1 mm ring beside the magnet is closed (r_m = r), and said so.
+  EXPECT_EQ(cg.cvca.r_m, cg.cvca.r);
+  EXPECT_TRUE(has_warning(cg, "r_m raised from 14.9 to r = 15 mm: the air ring r - r_m = 0.1 mm")) << cg.warnings.front();
+  EXPECT_FALSE(has_warning(cg, "(air ring beside the magnet)"));
+  // Not closed on request: reported.
+  t.close_slivers = false;
+  const auto open = candidate_geometry(s, t, geo);
+  EXPECT_EQ(open.cvca.r_m, 14.9 * 1e-3);
+  EXPECT_TRUE(has_warning(open, "r - r_m = 0.1 mm (air ring beside the magnet)"));
+  t.close_slivers = true;
   // A finer mesh size: no warning for those.
   t.feature_warn = 0.05e-3;
   EXPECT_TRUE(candidate_geometry(s, t, geo).warnings.empty());

@@ -190,6 +190,7 @@ TEST(OptimizeOutputs, ParetoCsvReadsBackAndEveryRowMaps) {
   EXPECT_EQ(selected_row(rows), r.selected);
   const auto& s = r.settings;
   const CandidateTemplate t = candidate_template(s);
+  std::size_t closed = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& d = r.front[i].design;
     EXPECT_NEAR(rows[i].r, d.r, 1e-9 * d.r);
@@ -197,11 +198,19 @@ TEST(OptimizeOutputs, ParetoCsvReadsBackAndEveryRowMaps) {
     EXPECT_NEAR(rows[i].J, d.var.J, 1e-9 * d.var.J);
     const auto cg = candidate_geometry(s, t, rows[i].geometry());
     EXPECT_NO_THROW(cg.cvca.validate("test")) << i;
-    // The rule on the snapped geometry (r, r_m within 0.5 um) then up to the grid: within a few um
-    // of the row's exact stator.
-    EXPECT_NEAR(cg.cvca.x1, rows[i].x1, 5e-6) << i;
-    EXPECT_NEAR(cg.cvca.x2, rows[i].x2, 5e-6) << i;
+    // The rule on the snapped geometry then up to the grid: within a few um of the row's exact
+    // stator unless a thin ring beside the magnet was closed (r_m = r: more flux, thicker iron).
     EXPECT_GE(cg.cvca.x1, cg.rule.x1 - 1e-15) << i;
+    EXPECT_LE(cg.cvca.x1, cg.rule.x1 + 1e-6) << i;
+    if (std::abs(cg.cvca.r_m - rows[i].r_m) < 0.5e-6) {
+      EXPECT_NEAR(cg.cvca.x1, rows[i].x1, 5e-6) << i;
+      EXPECT_NEAR(cg.cvca.x2, rows[i].x2, 5e-6) << i;
+    } else {
+      EXPECT_EQ(cg.cvca.r_m, cg.cvca.r) << i;
+      EXPECT_GT(cg.cvca.x1, rows[i].x1) << i;
+      ++closed;
+    }
   }
+  EXPECT_LT(closed, rows.size());
   fs::remove_all(dir);
 }

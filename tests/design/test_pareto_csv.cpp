@@ -162,40 +162,63 @@ TEST(SelectRows, SpreadByIndex) {
       }
 }
 
-TEST(SelectRows, SpreadByArcLengthInNormalisedObjectives) {
-  // A front sorted by g whose rows crowd at the small-g end: g_i = i^2 (normalised steps grow with
-  // i), r falling. Spread by arc length must pick rows evenly in (r, g, r_m), i.e. more of the
-  // sparse far end's rows than index spacing would.
-  const std::size_t n = 101;
-  std::vector<double> f;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double g = 1e-3 + 1e-6 * static_cast<double>(i * i);
-    f.insert(f.end(), {5e-3 / g * 1e-3, g, 5e-3 / g * 1e-3});
+TEST(SelectRows, SpreadCoversANoisyFront) {
+  // A front like NSGA-II's: sorted by g, r = r_m falling, with row-to-row noise in r and r_m
+  // (the paper's pareto.csv reverses r 520 times in 918 rows). A spread must cover it evenly:
+  // every row lies within the smallest distance between the chosen designs that are not seeds
+  // (greedy maximin), the ends and the selected row are in, and the chosen g's are not crowded
+  // where the noise is.
+  const std::size_t n = 400;
+  auto front = [&](double noise_amp) {
+    std::vector<double> f;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double g = 2.5e-3 + 30e-3 * static_cast<double>(i) / static_cast<double>(n - 1);
+      const double noise = (i % 2 ? 1.0 : -1.0) * (g < 4e-3 ? noise_amp : 0.0);
+      const double r = 1e-6 / (g - 2e-3) + 4e-3 + noise;  // 6 mm at g = 2.5 mm, 4 mm far out
+      f.insert(f.end(), {r, g, r - 0.5 * noise});
+    }
+    return f;
+  };
+  const auto f = front(0.1e-3);
+  const auto clean = front(0.0);
+  const std::size_t sel = 250;
+  for (std::size_t K : {6u, 12u, 24u}) {
+    const auto v = select_rows("spread:" + std::to_string(K), n, sel, f);
+    ASSERT_EQ(v.size(), K);
+    EXPECT_TRUE(std::is_sorted(v.begin(), v.end()));
+    EXPECT_EQ(std::set<std::size_t>(v.begin(), v.end()).size(), K);
+    EXPECT_EQ(v.front(), 0u);
+    EXPECT_EQ(v.back(), n - 1);
+    EXPECT_TRUE(std::find(v.begin(), v.end(), sel) != v.end());
+    double span[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      double lo = 1e9, hi = -1e9;
+      for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, f[3 * i + k]), hi = std::max(hi, f[3 * i + k]);
+      span[k] = hi - lo;
+    }
+    auto d = [&](std::size_t i, std::size_t j) {
+      double d2 = 0;
+      for (std::size_t k = 0; k < 3; ++k) d2 += std::pow((f[3 * i + k] - f[3 * j + k]) / span[k], 2);
+      return std::sqrt(d2);
+    };
+    double cover = 0;  // largest distance of a row to the chosen set
+    for (std::size_t i = 0; i < n; ++i) {
+      double m = 1e9;
+      for (std::size_t c : v) m = std::min(m, d(i, c));
+      cover = std::max(cover, m);
+    }
+    double sep = 1e9;  // smallest distance between chosen designs, seed pairs excluded
+    auto seed = [&](std::size_t c) { return c == sel || c == 0 || c == n - 1; };
+    for (std::size_t a : v)
+      for (std::size_t b : v)
+        if (a < b && !(seed(a) && seed(b))) sep = std::min(sep, d(a, b));
+    EXPECT_LE(cover, sep * (1 + 1e-12)) << K;
+    // The noise (in g < 4 mm) draws at most two more designs there than on the clean front (arc
+    // length along the rows would put 16 of 24 there against 10 on the clean front).
+    auto in_noise = [&](const std::vector<std::size_t>& w) {
+      return std::count_if(w.begin(), w.end(), [&](std::size_t i) { return f[3 * i + 1] < 4e-3; });
+    };
+    const auto w = select_rows("spread:" + std::to_string(K), n, sel, clean);
+    EXPECT_LE(in_noise(v), in_noise(w) + 2) << K << " " << in_noise(v) << " " << in_noise(w);
   }
-  const auto v = select_rows("spread:6", n, n, f);
-  ASSERT_EQ(v.size(), 6u);
-  // Arc positions of the chosen rows: close to 0, 1/5, ..., 1 of the total.
-  std::vector<double> arc(n, 0.0);
-  double span[3];
-  for (std::size_t k = 0; k < 3; ++k) {
-    double lo = 1e9, hi = -1e9;
-    for (std::size_t i = 0; i < n; ++i) lo = std::min(lo, f[3 * i + k]), hi = std::max(hi, f[3 * i + k]);
-    span[k] = hi - lo;
-  }
-  for (std::size_t i = 1; i < n; ++i) {
-    double d2 = 0;
-    for (std::size_t k = 0; k < 3; ++k) d2 += std::pow((f[3 * i + k] - f[3 * (i - 1) + k]) / span[k], 2);
-    arc[i] = arc[i - 1] + std::sqrt(d2);
-  }
-  double max_step = 0;
-  for (std::size_t i = 1; i < n; ++i) max_step = std::max(max_step, arc[i] - arc[i - 1]);
-  for (std::size_t k = 0; k < 6; ++k)
-    EXPECT_NEAR(arc[v[k]] / arc.back(), static_cast<double>(k) / 5, 0.5 * max_step / arc.back()) << k;
-  // Differs from spreading by index.
-  EXPECT_NE(v, select_rows("spread:6", n, n));
-  // The selected row is always in, and the set still spans the front.
-  const auto w = select_rows("spread:6", n, 40, f);
-  EXPECT_TRUE(std::find(w.begin(), w.end(), 40u) != w.end());
-  EXPECT_EQ(w.front(), 0u);
-  EXPECT_EQ(w.back(), n - 1);
 }

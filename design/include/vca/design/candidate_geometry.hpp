@@ -35,6 +35,12 @@ struct CandidateTemplate {
   /// x3 + l_m - s when nonzero) thinner than this get a warning: the mesher has to refine there.
   /// Pass the local mesh size; the default is 0.5 mm.
   double feature_warn = 0.5e-3;
+  /// Close slivers the design itself would leave (not only round-off ones): an air ring
+  /// r - r_m beside the magnet thinner than feature_warn is filled (r_m = r; NSGA-II's front
+  /// approaches g7, r_m = r, from below: 650 of 918 rows of the paper's pareto.csv have a ring
+  /// of 1 um to 0.5 mm), and a flux-rule x3 leaving a plate-to-coil clearance below feature_warn
+  /// is raised. Each adjustment is reported in warnings. false: mesh the design as given.
+  bool close_slivers = true;
 };
 
 /// The template of a design optimised with @p s: base = the case's [cvca] (s.case_cvca) or
@@ -52,10 +58,11 @@ struct CandidateGeometry {
 
 /// Map design geometry @p geo (r, g, r_m, l_m, l [m], J [A/m^2]) to a [cvca] by template @p t:
 ///  - r, g, r_m, l_m, l and the template's c, c_in, s, x snapped to the nearest grid point;
+///    with close_slivers, r_m = r when 0 < r - r_m < feature_warn;
 ///  - x1, x2 by the flux rule (T5.30) for stator_safety_factor x Phi, Phi = stator_flux(s,
 ///    r_m, B_m of the snapped geometry on the magnet line (T5.28)), rounded up to stator_grid;
 ///    x3 = max(x1, s - l_m) rounded up; so B <= B_limit / stator_safety_factor in plate and shell;
-///  - x3 raised so that x3 + l_m >= s holds exactly (on the grid), and, for a flux-rule stator,
+///  - x3 raised so that x3 + l_m >= s holds exactly (on the grid), and, for a flux-rule stator with close_slivers,
 ///    raised further when the plate-to-coil clearance x3 + l_m - s would be a sliver (nonzero but
 ///    below feature_warn): to feature_warn (rounded up);
 ///  - J = geo.J (current_given = false).
@@ -68,7 +75,8 @@ CandidateGeometry candidate_geometry(const DesignSettings& s, const CandidateTem
 CircuitGeometry circuit_geometry(const mesh::CvcaParams& p);
 
 /// The case's own [cvca] design through the mapping: template = @p cvca as it is (its c, s, N
-/// even if [design] differs), keep_stator = true, its I_A kept when given. For a case whose
+/// even if [design] differs), keep_stator = true, close_slivers = false (meshed as written, thin
+/// features only reported), its I_A kept when given. For a case whose
 /// lengths lie on the grid the result equals @p cvca (tested on cases/paper_cvca.toml).
 CandidateGeometry case_candidate(const DesignSettings& s, const mesh::CvcaParams& cvca,
                                  double feature_warn = 0.5e-3);

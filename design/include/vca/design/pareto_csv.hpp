@@ -41,10 +41,11 @@ std::size_t selected_row(const std::vector<ParetoCsvRow>& rows);
 ///  - `all`: 0..n-1;
 ///  - `selected`: {selected} (error if selected >= n: none marked);
 ///  - `3,17,42`: those indices (error for a non-number, an index >= n or a duplicate);
-///  - `spread:K`: K rows spread evenly by arc length along the front in the normalised objective
-///    space (r, g, r_m) (the file's order, sorted by g), always including @p selected (when
-///    < n); K >= n gives all. @p objectives: row-major (r, g, r_m), 3 n values; empty: spread
-///    by index instead.
+///  - `spread:K`: K rows covering the front evenly: farthest-point (maximin) sampling in the
+///    normalised objective space (r, g, r_m), seeded with @p selected (when < n) and the first
+///    and last rows (the front's ends); K >= n gives all. @p objectives: row-major (r, g, r_m),
+///    3 n values; empty: by index instead. (Not arc length along the rows: the NSGA-II front
+///    zigzags, see pareto_csv.cpp.)
 /// Throws InputError("", "--rows", 0, reason).
 std::vector<std::size_t> select_rows(const std::string& spec, std::size_t n, std::size_t selected,
                                      const std::vector<double>& objectives = {});
