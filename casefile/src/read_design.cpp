@@ -53,6 +53,7 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   DesignSettings s;
   s.file = file;
   if (cvca) {
+    s.case_cvca = *cvca;
     s.spec.N = cvca->N;
     s.magnet_material = cvca->magnet_material;
     s.core_material = cvca->core_material;
@@ -141,6 +142,8 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   if (auto core = materials.find(s.core_material); core != materials.end() && core->second.is_iron())
     B_lim_default = core->second.B_knee;
   s.B_limit = t.get_positive("B_limit_T", B_lim_default);
+  s.stator_safety_factor = t.get_positive("stator_safety_factor", s.stator_safety_factor);
+  if (s.stator_safety_factor < 1) t.fail("stator_safety_factor", "must be >= 1 (the stator is sized for this multiple of the flux)");
   s.stator_flux = t.get_choice("stator_flux", {"remanence", "working_point"}, "remanence") == "remanence"
                       ? StatorFlux::Remanence
                       : StatorFlux::WorkingPoint;

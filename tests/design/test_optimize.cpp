@@ -18,6 +18,7 @@
 #include <vca/common/output_dir.hpp>
 #include <vca/design/optimize.hpp>
 #include <vca/casefile/case.hpp>
+#include <vca/design/pareto_csv.hpp>
 
 using namespace vca::design;
 namespace fs = std::filesystem;
@@ -166,9 +167,50 @@ TEST(OptimizeOutputs, CvcaSectionLoadsAsACase) {
   const auto& p = *c.model.cvca;
   for (auto [a, b] : {std::pair{p.r, r.cvca.r}, {p.g, r.cvca.g}, {p.r_m, r.cvca.r_m}, {p.l_m, r.cvca.l_m},
                       {p.l, r.cvca.l}, {p.c, r.cvca.c}, {p.s, r.cvca.s}, {p.x1, r.cvca.x1}, {p.x2, r.cvca.x2},
-                      {p.x3, r.cvca.x3}, {p.J, r.cvca.J}, {p.N, r.cvca.N}})
-    EXPECT_NEAR(a, b, 1e-6 * std::abs(b));
+                      {p.x3, r.cvca.x3}, {p.J, r.cvca.J}, {p.N, r.cvca.N}, {p.c_in, r.cvca.c_in},
+                      {p.x, r.cvca.x}, {p.direction, r.cvca.direction}, {p.coil_sign, r.cvca.coil_sign}})
+    EXPECT_NEAR(a, b, 1e-12 * std::abs(b));
   // The coil current of the loaded case is the rounded design's (T5.11).
   EXPECT_NEAR(p.current(), r.rounded.at_required_J.i_w, 1e-6 * r.rounded.at_required_J.i_w);
+  fs::remove_all(dir);
+}
+
+TEST(OptimizeOutputs, ParetoCsvReadsBackAndEveryRowMaps) {
+  // read_pareto_csv gives back the front of the run; every row through the candidate mapping is
+  // a buildable [cvca] whose stator is the row's (exact) one to within the 1 um snapping.
+  const auto& r = result();
+  const auto dir = temp_dir("readback");
+  {
+    vca::OutputDir out(dir);
+    write_optimize_outputs(r, out);
+    out.commit();
+  }
+  const auto rows = read_pareto_csv(dir / "pareto.csv");
+  ASSERT_EQ(rows.size(), r.front.size());
+  EXPECT_EQ(selected_row(rows), r.selected);
+  const auto& s = r.settings;
+  const CandidateTemplate t = candidate_template(s);
+  std::size_t closed = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& d = r.front[i].design;
+    EXPECT_NEAR(rows[i].r, d.r, 1e-9 * d.r);
+    EXPECT_NEAR(rows[i].g, d.g, 1e-9 * d.g);
+    EXPECT_NEAR(rows[i].J, d.var.J, 1e-9 * d.var.J);
+    const auto cg = candidate_geometry(s, t, rows[i].geometry());
+    EXPECT_NO_THROW(cg.cvca.validate("test")) << i;
+    // The rule on the snapped geometry then up to the grid: within a few um of the row's exact
+    // stator unless a thin ring beside the magnet was closed (r_m = r: more flux, thicker iron).
+    EXPECT_GE(cg.cvca.x1, cg.rule.x1 - 1e-15) << i;
+    EXPECT_LE(cg.cvca.x1, cg.rule.x1 + 1e-6) << i;
+    if (std::abs(cg.cvca.r_m - rows[i].r_m) < 0.5e-6) {
+      EXPECT_NEAR(cg.cvca.x1, rows[i].x1, 5e-6) << i;
+      EXPECT_NEAR(cg.cvca.x2, rows[i].x2, 5e-6) << i;
+    } else {
+      EXPECT_EQ(cg.cvca.r_m, cg.cvca.r) << i;
+      EXPECT_GT(cg.cvca.x1, rows[i].x1) << i;
+      ++closed;
+    }
+  }
+  EXPECT_LT(closed, rows.size());
   fs::remove_all(dir);
 }
