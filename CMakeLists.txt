@@ -1,6 +1,7 @@
 # vca: axisymmetric magnetostatic FEA and design verification for cylindrical voice-coil actuators.
 # Modules are built in dependency order; each folder declares its own library target:
-#   common <- mesh <- solver <- postproc <- {design, dynamics} <- app
+#   common <- mesh <- solver <- postproc <- app; graphics/ (raster, plot, render) on common/mesh;
+#   design, dynamics on mesh and graphics/plot. docs/architecture.md has the graph.
 cmake_minimum_required(VERSION 3.20)
 
 # CGAL is very slow without optimisation (NOTES-deps.md): default to Release before find_package.
@@ -35,6 +36,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(mesh)
+add_subdirectory(graphics)
 add_subdirectory(solver)
 add_subdirectory(postproc)
 add_subdirectory(design)

@@ -1,15 +1,6 @@
 # vca_postproc (issue 4): force three ways, flux linkage, inductance, saturation, the K(x)/L(x)
-# sweep. docs/theory.md section 3.
+# sweep. docs/theory.md section 3. The image libraries (raster, plot, render) are in graphics/.
 vca_add_module(postproc
   SOURCES src/postproc_options.cpp src/force.cpp src/field_sampler.cpp src/saturation.cpp
           src/nodal_field.cpp src/sweep.cpp src/sweep_report.cpp
   PUBLIC_DEPS vca::solver nlohmann_json::nlohmann_json)
-
-# vca_raster (Image, Font, PNG, ticks) and vca_plot (2-D charts): shared CPU raster pieces of
-# render, design and dynamics. Self-contained in postproc/raster/ and postproc/plot/.
-add_subdirectory(raster)
-add_subdirectory(plot)
-
-# vca_render (issue 5): off-screen PNG images of the field (on vca_raster); OSMesa stays private to
-# it. Self-contained in postproc/render/.
-add_subdirectory(render)

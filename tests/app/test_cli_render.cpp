@@ -1,6 +1,6 @@
 // `vca render` (issue 5): the image files named in the issue and render.json, the image size and
 // window asked for on the command line, and strict options and [render] parsing (exit 2,
-// nothing written). The pixels themselves are checked in tests/postproc/test_render_*.cpp.
+// nothing written). The pixels themselves are checked in tests/graphics/test_render_*.cpp.
 #include <gtest/gtest.h>
 
 #include <fstream>
