@@ -61,6 +61,27 @@ TEST(CliRender, BadOptionsExitTwoAndWriteNothing) {
   }
 }
 
+// Requests the renderer itself refuses (an image too small for its labels, thousands of flux
+// lines) are input errors too: exit 2, not 4 (internal error), and nothing written.
+TEST(CliRender, RequestsTheRendererRefusesExitTwo) {
+  const auto dir = fresh_dir("cli_render_tiny");
+  const auto r = run_vca("render " + source("cases/paper_cvca.toml") + " --size 64x64 -o " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("too small for the labels"), std::string::npos) << r.output;
+  expect_no_output(dir);
+  const auto file = std::filesystem::path(::testing::TempDir()) / "cli_render_dense.toml";
+  {
+    std::ifstream in(source("cases/paper_cvca.toml"));
+    std::ofstream out(file);
+    out << in.rdbuf() << "\n[render]\nflux_per_line_Wb = 1e-12\n";
+  }
+  const auto dir2 = fresh_dir("cli_render_dense");
+  const auto r2 = run_vca("render " + file.string() + " --size 320x240 -o " + dir2.string());
+  EXPECT_EQ(r2.code, 2) << r2.output;
+  EXPECT_NE(r2.output.find("more than 2000 flux lines"), std::string::npos) << r2.output;
+  expect_no_output(dir2);
+}
+
 TEST(CliRender, UnknownRenderKeyExitsTwoAndWritesNothing) {
   const auto bad = std::filesystem::path(::testing::TempDir()) / "cli_render_bad.toml";
   {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <vca/common/error.hpp>
 #include <vca/plot/chart.hpp>
 
 using namespace vca::plot;
@@ -279,12 +280,17 @@ TEST(Chart, MissingFont) {
   EXPECT_GT(count(r.image, kRed), 300);                         // the data is there
 }
 
+// A size or range the caller asked for is an input error (exit 2 in the app); a figure without
+// panels is a programming error (std::invalid_argument, exit 4).
 TEST(Chart, BadInputThrows) {
   Figure fig = one(Panel{}, 10, 500);
-  EXPECT_THROW(render(fig), std::invalid_argument);
+  EXPECT_THROW(render(fig), vca::InputError);
   Figure empty;
   EXPECT_THROW(render(empty), std::invalid_argument);
   Panel p;
   p.x_range = Range{1, 1};
-  EXPECT_THROW(render(one(p)), std::invalid_argument);
+  EXPECT_THROW(render(one(p)), vca::InputError);
+  Figure two_narrow = one(Panel{}, 64, 64);
+  two_narrow.panels.resize(4);  // 16 px per panel: no room for the labels
+  EXPECT_THROW(render(two_narrow), vca::InputError);
 }

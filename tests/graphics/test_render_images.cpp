@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <vca/common/error.hpp>
 #include <vca/common/parallel.hpp>
 #include <vca/common/units.hpp>
 #include <vca/render/colormap.hpp>
@@ -330,13 +331,48 @@ TEST_F(RenderImages, RejectsBadInput) {
   std::vector<double> nan_B = f.B;
   nan_B[3] = std::nan("");
   EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, nan_B, small()), std::invalid_argument);
-  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, small(10, 10)), std::invalid_argument);
+  // Options a user chose (image size, window, flux per line) are input errors (exit 2 in the
+  // app); inconsistent fields are the program's fault (std::invalid_argument, exit 4).
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, small(10, 10)), vca::InputError);
   PlotOptions o = small();
   o.window = vca::mesh::Box{0, 0, 0, 1};
-  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), std::invalid_argument);
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), vca::InputError);
   o = small();
   o.flux_per_line = -1;
-  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), std::invalid_argument);
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), vca::InputError);
+}
+
+// The user-option errors, one by one: each a vca::InputError whose message names the problem,
+// also through view_window() and saturation().
+TEST_F(RenderImages, UserOptionErrorsAreInputErrors) {
+  const auto f = box_field(2, [](double r, double) { return 0.5 * r * r; }, ramp);
+  auto message = [&](const PlotOptions& o) -> std::string {
+    try {
+      renderer().flux_density(f.mesh, f.psi, f.B, o);
+    } catch (const vca::InputError& e) {
+      return e.what();
+    }
+    return "no InputError";
+  };
+  EXPECT_NE(message(small(64, 64)).find("too small for the labels"), std::string::npos);
+  EXPECT_NE(message(small(9000, 480)).find("outside 64..8192"), std::string::npos);
+  PlotOptions o = small();
+  o.B_max = 0.0;
+  EXPECT_NE(message(o).find("B_max must be positive"), std::string::npos);
+  EXPECT_THROW(renderer().view_window(f.mesh, o), vca::InputError);
+  o = small();
+  o.flux_per_line = 1e-12;  // millions of lines in view
+  EXPECT_NE(message(o).find("more than 2000 flux lines"), std::string::npos);
+  o = small();
+  o.flux_per_line.reset();
+  o.flux_lines = 0;
+  EXPECT_NE(message(o).find("flux_lines must be at least 1"), std::string::npos);
+  o = small();
+  o.subdivision = 3;
+  EXPECT_NE(message(o).find("subdivision 3"), std::string::npos);
+  o = small();
+  o.window = vca::mesh::Box{0, 1, 1, 1};
+  EXPECT_THROW(renderer().view_window(f.mesh, o), vca::InputError);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <vca/common/error.hpp>
 #include <vca/common/units.hpp>
 
 namespace vca::render::detail {
@@ -59,9 +60,9 @@ mesh::Box auto_window(const LayoutSpec& spec, double aspect) {
 Layout compute_layout(const LayoutSpec& spec, const Font& font) {
   const int W = spec.width, H = spec.height;
   if (W < 64 || H < 64 || W > 8192 || H > 8192)
-    throw std::invalid_argument(fmt::format("render: image size {}x{} outside 64..8192 px", W, H));
+    throw InputError("", "", 0, fmt::format("render: image size {}x{} outside 64..8192 px", W, H));
   if (spec.window && !(spec.window->r1 > spec.window->r0 && spec.window->z1 > spec.window->z0))
-    throw std::invalid_argument("render: the view window is empty (need r1 > r0 and z1 > z0)");
+    throw InputError("", "", 0, "render: the view window is empty (need r1 > r0 and z1 > z0)");
   Layout L;
   // Base size: 1/45 of the height (24 px at 1080 rows), narrower images scale by width.
   L.s = std::clamp(std::min(H / 45.0, W / 60.0), 10.0, 48.0);
@@ -86,7 +87,7 @@ Layout compute_layout(const LayoutSpec& spec, const Font& font) {
     const double left = m + 1.2 * L.label_px + 0.4 * s + z_label_w + 0.3 * s + L.tick_len;
     const double aw = W - left - right, ah = H - top - bottom;
     if (aw < 16 || ah < 16)
-      throw std::invalid_argument(fmt::format("render: image {}x{} too small for the labels", W, H));
+      throw InputError("", "", 0, fmt::format("render: image {}x{} too small for the labels", W, H));
     window = spec.window ? *spec.window : auto_window(spec, aw / ah);
     const double ww = window.r1 - window.r0, wh = window.z1 - window.z0;
     const double scale = std::min(aw / ww, ah / wh);

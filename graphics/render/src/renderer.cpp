@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <vca/common/error.hpp>
 #include <vca/common/units.hpp>
 
 #include "plot_common.hpp"
@@ -41,7 +42,7 @@ SaturationImage Renderer::saturation(const mesh::TriMesh& mesh, std::span<const 
 }
 
 mesh::Box Renderer::view_window(const mesh::TriMesh& mesh, const PlotOptions& options) {
-  if (options.B_max && !(*options.B_max > 0)) throw std::invalid_argument("render: B_max must be positive");
+  if (options.B_max && !(*options.B_max > 0)) throw InputError("", "", 0, "render: B_max must be positive");
   return detail::flux_density_layout(impl_->res, mesh, options, options.B_max.value_or(1.0)).frame.window;
 }
 

@@ -78,7 +78,9 @@ struct RenderedFigure {
   bool text = true;               ///< false if the font could not be read (require_font = false)
 };
 
-/// Draw @p figure. Throws std::invalid_argument for a size outside 64..8192 px or no panel,
+/// Draw @p figure. Throws vca::InputError (a bad request: exit 2 in the app) for a size outside
+/// 64..8192 px, a size too small for the labels or a fixed range without finite lo < hi;
+/// std::invalid_argument for a figure without panels (a programming error);
 /// std::runtime_error if the font cannot be read and require_font is set.
 RenderedFigure render(const Figure& figure);
 

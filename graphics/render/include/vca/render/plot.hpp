@@ -123,8 +123,12 @@ std::string plot_title(const std::string& case_name, double x, double current);
 /// Renders images; owns one OSMesa context, its frame buffer and the fonts, reused across calls
 /// (creating the context and compiling its shaders on first use costs tens of ms, the first
 /// touch of its buffers more: keep one Renderer for all frames of a sweep). Not thread-safe:
-/// use one Renderer per thread (tested). Throws std::runtime_error if OSMesa or the font are unavailable and
-/// std::invalid_argument on inconsistent input (field sizes, options).
+/// use one Renderer per thread (tested). Throws std::runtime_error if OSMesa or the font are unavailable,
+/// vca::InputError for options a user chose that cannot be drawn (image size outside 64..8192 px or
+/// too small for the labels, empty window, B_max or flux_per_line not positive, flux_lines < 1,
+/// more than 2000 flux lines in view, a bad subdivision level: exit 2 in the app) and
+/// std::invalid_argument on input the program made inconsistent (field sizes, non-finite values,
+/// mesh structure, outlines, hidden_outlines, saturation entries).
 class Renderer {
  public:
   Renderer();
