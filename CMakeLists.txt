@@ -20,9 +20,18 @@ option(VCA_WERROR "Treat warnings in vca code as errors" OFF)
 option(VCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VCA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VCA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VCA_ASSERTS "Check internal invariants (VCA_ASSERT) in every build type, not only Debug" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VcaWarnings)
+
+# VCA_ASSERT (common/include/vca/common/assert.hpp): on in Debug builds and with VCA_ASSERTS=ON,
+# for every target alike (inline code must see one definition).
+if(VCA_ASSERTS)
+  add_compile_definitions(VCA_ENABLE_ASSERTS)
+else()
+  add_compile_definitions($<$<CONFIG:Debug>:VCA_ENABLE_ASSERTS>)
+endif()
 
 if(VCA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

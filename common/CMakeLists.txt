@@ -2,6 +2,6 @@
 # progress bar, deterministic parallel loops. Depends on nothing else of vca.
 find_package(fmt REQUIRED)
 vca_add_module(common
-  SOURCES src/error.cpp src/log.cpp src/toml_reader.cpp src/output_dir.cpp src/csv.cpp
+  SOURCES src/error.cpp src/assert.cpp src/log.cpp src/toml_reader.cpp src/output_dir.cpp src/csv.cpp
           src/progress.cpp src/parallel.cpp
   PUBLIC_DEPS Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt Threads::Threads)

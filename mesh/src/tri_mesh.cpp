@@ -5,9 +5,12 @@
 #include <map>
 #include <numbers>
 
+#include <vca/common/assert.hpp>
+
 namespace vca::mesh {
 
 double TriMesh::area(std::size_t t) const {
+  VCA_ASSERT(t < tri.size(), "triangle index out of range");
   const Point& a = nodes[tri[t][0]];
   const Point& b = nodes[tri[t][1]];
   const Point& c = nodes[tri[t][2]];
@@ -17,6 +20,7 @@ double TriMesh::area(std::size_t t) const {
 double TriMesh::volume(std::size_t t) const { return 2 * std::numbers::pi * std::abs(area(t)) * centroid(t).x(); }
 
 Point TriMesh::centroid(std::size_t t) const {
+  VCA_ASSERT(t < tri.size(), "triangle index out of range");
   return (nodes[tri[t][0]] + nodes[tri[t][1]] + nodes[tri[t][2]]) / 3.0;
 }
 

@@ -1,5 +1,6 @@
 #include <vca/postproc/nodal_field.hpp>
 
+#include <vca/common/assert.hpp>
 #include <vca/solver/element_geometry.hpp>
 #include <vca/solver/field.hpp>
 #include <vca/solver/shape.hpp>
@@ -17,6 +18,7 @@ constexpr double node_eta[6] = {0, 0, 1, 0, 0.5, 0.5};
 
 std::vector<Eigen::Vector2d> element_node_B(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   const int nb = mesh.order == 2 ? 6 : 3;
+  VCA_ASSERT(static_cast<std::size_t>(A.size()) == mesh.nodes.size(), "A has one value per mesh node");
   std::vector<Eigen::Vector2d> out(mesh.num_triangles() * static_cast<std::size_t>(nb));
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t)
     for (int k = 0; k < nb; ++k)
@@ -73,6 +75,7 @@ std::vector<Eigen::Vector2d> region_recovered_B(const mesh::TriMesh& mesh, const
     solver::element_nodes(mesh, t, nodes);
     const double V = mesh.volume(t);
     const int region = mesh.tri_region[t];
+    VCA_ASSERT(region >= 0 && static_cast<std::size_t>(region) < mesh.regions.size(), "region index out of range");
     for (int k = 0; k < nb; ++k) {
       const auto n = static_cast<std::size_t>(nodes[k]);
       int s = head[n];
@@ -98,6 +101,7 @@ std::vector<Eigen::Vector2d> region_recovered_B(const mesh::TriMesh& mesh, const
 }
 
 std::vector<double> flux_function(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
+  VCA_ASSERT(static_cast<std::size_t>(A.size()) == mesh.nodes.size(), "A has one value per mesh node");
   std::vector<double> out(mesh.nodes.size());
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) out[n] = mesh.nodes[n].x() * A[static_cast<Eigen::Index>(n)];
   return out;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <vca/common/assert.hpp>
+
 #include <vca/solver/element_kernels.hpp>
 
 namespace vca::solver {
@@ -11,8 +13,11 @@ Assembler::Assembler(const mesh::TriMesh& mesh, const std::vector<MaterialLaw>& 
     : mesh_(mesh), laws_(laws), geo_(geo), dofs_(dofs), nb_(geo.nb()) {
   const std::size_t ne = mesh.num_triangles();
   const auto nb = static_cast<std::size_t>(nb_);
+  VCA_ASSERT(dofs.dof.size() == mesh.nodes.size(), "dof map of another mesh");
+  VCA_ASSERT(mesh.tri_region.size() == ne, "one region per triangle");
   nodes_.resize(ne * nb);
   for (std::size_t t = 0; t < ne; ++t) element_nodes(mesh, t, &nodes_[t * nb]);
+  for (const int v : nodes_) VCA_ASSERT(v >= 0 && static_cast<std::size_t>(v) < mesh.nodes.size(), "node id out of range");
 
   // Pattern: for each column j the rows i <= j coupled to j by some element.
   const std::size_t n = dofs.num_free();
@@ -50,12 +55,17 @@ Assembler::Assembler(const mesh::TriMesh& mesh, const std::vector<MaterialLaw>& 
         if (j == i && b < a) continue;
         const auto first = rowind_.begin() + colptr_[static_cast<std::size_t>(j)];
         const auto last = rowind_.begin() + colptr_[static_cast<std::size_t>(j) + 1];
-        pos_[(t * nb + a) * nb + b] = static_cast<int>(std::lower_bound(first, last, i) - rowind_.begin());
+        const auto at = std::lower_bound(first, last, i);
+        VCA_ASSERT(at != last && *at == i, "entry missing from the sparsity pattern");
+        pos_[(t * nb + a) * nb + b] = static_cast<int>(at - rowind_.begin());
       }
     }
 
-  for (std::size_t t = 0; t < ne; ++t)
+  for (std::size_t t = 0; t < ne; ++t) {
+    VCA_ASSERT(mesh.tri_region[t] >= 0 && static_cast<std::size_t>(mesh.tri_region[t]) < laws.size(),
+               "region without a material law");
     (laws[static_cast<std::size_t>(mesh.tri_region[t])].linear() ? linear_ : nonlinear_).push_back(t);
+  }
   Ke_.assign(ne * nb * nb, 0.0);
   double a0[6] = {0, 0, 0, 0, 0, 0};
   for (const std::size_t t : linear_)
@@ -64,6 +74,7 @@ Assembler::Assembler(const mesh::TriMesh& mesh, const std::vector<MaterialLaw>& 
 
 void Assembler::jacobian(const Eigen::VectorXd& A, std::vector<double>& values) const {
   const auto nb = static_cast<std::size_t>(nb_);
+  VCA_ASSERT(static_cast<std::size_t>(A.size()) == mesh_.nodes.size(), "A has one value per mesh node");
   values.assign(rowind_.size(), 0.0);
   for (const std::size_t t : linear_) {
     const double* K = &Ke_[t * nb * nb];
@@ -84,6 +95,7 @@ void Assembler::jacobian(const Eigen::VectorXd& A, std::vector<double>& values) 
 void Assembler::frozen_matrix(const std::vector<double>& nu_q, std::vector<double>& values) const {
   const auto nb = static_cast<std::size_t>(nb_);
   const auto nq = static_cast<std::size_t>(geo_.nq());
+  VCA_ASSERT(nu_q.size() == mesh_.num_triangles() * nq, "nu has one value per quadrature point");
   values.assign(rowind_.size(), 0.0);
   for (const std::size_t t : linear_) {
     const double* K = &Ke_[t * nb * nb];
@@ -102,6 +114,7 @@ void Assembler::frozen_matrix(const std::vector<double>& nu_q, std::vector<doubl
 
 void Assembler::internal_force(const Eigen::VectorXd& A, Eigen::VectorXd& f) const {
   const auto nb = static_cast<std::size_t>(nb_);
+  VCA_ASSERT(static_cast<std::size_t>(A.size()) == mesh_.nodes.size(), "A has one value per mesh node");
   f.setZero(static_cast<Eigen::Index>(mesh_.nodes.size()));
   double a[6], r[6];
   for (const std::size_t t : linear_) {

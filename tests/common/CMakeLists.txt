@@ -1,2 +1,2 @@
-vca_add_gtest(test_common SOURCES test_toml_reader.cpp test_csv.cpp test_output_dir.cpp test_parallel.cpp
+vca_add_gtest(test_common SOURCES test_assert.cpp test_assert_off.cpp test_toml_reader.cpp test_csv.cpp test_output_dir.cpp test_parallel.cpp
               DEPS vca::common)

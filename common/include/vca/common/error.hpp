@@ -2,6 +2,7 @@
 // Error types. Library code throws; only main() turns an exception into an exit code:
 //   InputError  -> exit 2 (a case file, table or option is wrong; nothing is written)
 //   SolverError -> exit 3 (no convergence, matrix not positive definite, inverted element, ...)
+//   anything else, InternalError included -> exit 4 (a bug: an internal invariant does not hold)
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,13 @@ class InputError : public std::runtime_error {
 class SolverError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// A broken internal invariant (a bug, never bad input): thrown by VCA_ASSERT
+/// (<vca/common/assert.hpp>); main() reports it as an internal error, exit 4.
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
 };
 
 inline constexpr int exit_ok = 0;

@@ -1,0 +1,11 @@
+#include <vca/common/assert.hpp>
+
+#include <fmt/format.h>
+
+namespace vca::detail {
+
+void assert_failed(const char* condition, std::string_view message, const char* file, int line) {
+  throw InternalError(fmt::format("{}:{}: internal error: assertion '{}' failed: {}", file, line, condition, message));
+}
+
+}  // namespace vca::detail
