@@ -11,6 +11,8 @@
 #include <vca/dynamics/simulate.hpp>
 #include <vca/dynamics/tables.hpp>
 
+#include "bench_args.hpp"
+
 using namespace vca::dynamics;
 
 namespace {
@@ -41,7 +43,10 @@ void run(const char* name, const DynamicsParams& p, const ActuatorTables& t, int
 }  // namespace
 
 int main(int argc, char** argv) {
-  const ActuatorTables t = argc > 1 ? read_tables(argv[1]) : synthetic();
+  const vca::bench::Args args(argc, argv, "bench_dynamics [table.csv]   (default: a synthetic 1 mm table)");
+  args.at_most(1);
+  if (args.has(1) && args.str(1).starts_with("-")) args.fail("unknown option '{}'", args.str(1));
+  const ActuatorTables t = args.has(1) ? read_tables(args.str(1)) : synthetic();
   for (double rtol : {1e-6, 1e-5}) {
     DynamicsParams step = DynamicsParams::paper_defaults();
     step.sim.rtol = rtol;

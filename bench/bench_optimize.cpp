@@ -28,6 +28,8 @@
 #include <vca/design/rng.hpp>
 #include <vca/design/test_problems.hpp>
 
+#include "bench_args.hpp"
+
 using namespace vca::design;
 
 namespace {
@@ -166,7 +168,10 @@ void pagmo_cross_check() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "quick") == 0;
+  const vca::bench::Args args(argc, argv, "bench_optimize [quick]   (quick: the paper's settings only, 5 seeds)");
+  args.at_most(1);
+  if (args.has(1) && args.str(1) != "quick") args.fail("unknown argument '{}'", args.str(1));
+  const bool quick = args.has(1);
   paper_runs(5);
   if (quick) return 0;
   long_run();

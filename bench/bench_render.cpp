@@ -23,6 +23,7 @@
 #include <vca/render/image.hpp>
 #include <vca/render/plot.hpp>
 
+#include "bench_args.hpp"
 #include "demo_field.hpp"
 #include "render_stage.hpp"
 #include "solve_report.hpp"
@@ -51,29 +52,29 @@ int main(int argc, char** argv) {
   int W = 1920, H = 1080, repeat = 5;
   double h_mm = 0, x_mm = 20.0, knee = 0, mesh_mm = 0;
   bool solve = false;
+  const vca::bench::Args args(argc, argv,
+                              "bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] "
+                              "[--mesh-size MM] [--tensor H_MM] [--knee T] [--solve]");
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "missing value after %s\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
+    auto next = [&]() -> int {
+      if (!args.has(i + 1)) args.fail("missing value after {}", a);
+      return ++i;
     };
-    if (a == "--out") out_dir = next();
+    if (a == "--out") out_dir = args.str(next());
     else if (a == "--size") {
-      if (std::sscanf(next().c_str(), "%dx%d", &W, &H) != 2) return 2;
-    } else if (a == "--tensor") h_mm = std::stod(next());
-    else if (a == "--case") case_file = next();
-    else if (a == "--knee") knee = std::stod(next());
-    else if (a == "--mesh-size") mesh_mm = std::stod(next());
+      const std::string v = args.str(next());
+      char x = 0, extra = 0;
+      if (std::sscanf(v.c_str(), "%d%c%d%c", &W, &x, &H, &extra) != 3 || x != 'x' || W < 1 || H < 1)
+        args.fail("'{}' is not WIDTHxHEIGHT", v);
+    } else if (a == "--tensor") h_mm = args.number(next());
+    else if (a == "--case") case_file = args.str(next());
+    else if (a == "--knee") knee = args.number(next());
+    else if (a == "--mesh-size") mesh_mm = args.number(next());
     else if (a == "--solve") solve = true;
-    else if (a == "--x") x_mm = std::stod(next());
-    else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
-    else {
-      std::fprintf(stderr, "usage: bench_render [--out DIR] [--size WxH] [--x MM] [--repeat N] [--case FILE] [--mesh-size MM] [--tensor H_MM] [--knee T] [--solve]\n");
-      return 2;
-    }
+    else if (a == "--x") x_mm = args.number(next());
+    else if (a == "--repeat") repeat = static_cast<int>(args.integer(next(), 1));
+    else args.fail("unknown argument '{}'", a);
   }
   if (std::getenv("VCA_RENDER_DEBUG")) vca::log::set_level(vca::log::Level::Debug);
   using vca::units::mm;

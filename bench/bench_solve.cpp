@@ -20,6 +20,8 @@
 #include <vca/solver/blas_info.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
+#include "bench_args.hpp"
+
 using namespace vca;
 
 namespace {
@@ -44,17 +46,20 @@ double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
-  const double x = (argc > 2 ? std::atof(argv[2]) : 0.0) * units::mm;
+  const bench::Args args(argc, argv, "bench_solve [repeats] [x_mm] [auto|simplicial|supernodal] [mesh_scale]");
+  args.at_most(4);
+  const int repeats = args.has(1) ? static_cast<int>(args.integer(1, 1)) : 10;
+  const double x = (args.has(2) ? args.number(2) : 0.0) * units::mm;
+  std::string factorization = args.has(3) ? args.str(3) : "auto";
+  if (factorization != "auto" && factorization != "simplicial" && factorization != "supernodal")
+    args.fail("factorisation '{}' is not auto, simplicial or supernodal", factorization);
+  const double scale = args.has(4) ? args.number(4) : 1.0;
+  if (!(scale > 0)) args.fail("mesh_scale must be positive");
   const auto c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   auto opts = solver::parse_solver_options(c);
-  if (argc > 3) {
-    const std::string f = argv[3];
-    opts.factorization = f == "simplicial"   ? solver::FactorMethod::Simplicial
-                         : f == "supernodal" ? solver::FactorMethod::Supernodal
-                                             : solver::FactorMethod::Auto;
-  }
-  const double scale = argc > 4 ? std::atof(argv[4]) : 1.0;
+  opts.factorization = factorization == "simplicial"   ? solver::FactorMethod::Simplicial
+                       : factorization == "supernodal" ? solver::FactorMethod::Supernodal
+                                                       : solver::FactorMethod::Auto;
   mesh::Problem pb = c.problem_at(x);
   pb.mesh.size *= scale;
   pb.mesh.max_size *= scale;

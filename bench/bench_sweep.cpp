@@ -17,12 +17,16 @@
 #include <vca/postproc/sweep.hpp>
 #include <vca/solver/blas_info.hpp>
 
+#include "bench_args.hpp"
+
 using namespace vca;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::atoi(argv[1]) : 3;
-  const unsigned threads = argc > 2 ? static_cast<unsigned>(std::atoi(argv[2])) : 0;
+  const bench::Args args(argc, argv, "bench_sweep [repeats >= 1] [threads, 0 = all cores]");
+  args.at_most(2);
+  const int repeats = args.has(1) ? static_cast<int>(args.integer(1, 1)) : 3;
+  const unsigned threads = args.has(2) ? static_cast<unsigned>(args.integer(2, 0)) : 0;
   const mesh::Case c = mesh::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   std::vector<double> walls;
   postproc::SweepResult last;

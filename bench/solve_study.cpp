@@ -18,6 +18,8 @@
 #include <vca/mesh/mesher.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
+#include "bench_args.hpp"
+
 using namespace vca;
 
 namespace {
@@ -30,20 +32,23 @@ void scale_mesh(mesh::Problem& pb, double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 5) {
-    std::fprintf(stderr, "usage: solve_study conforming|band order x_mm[,x_mm...] scale...\n");
-    return 2;
-  }
-  const bool band = std::string(argv[1]) == "band";
-  const int order = std::atoi(argv[2]);
+  const bench::Args args(argc, argv, "solve_study conforming|band order(1|2) x_mm[,x_mm...] scale...   (case: $VCA_CASE or the paper case)");
+  args.at_least(4);
+  if (args.str(1) != "band" && args.str(1) != "conforming") args.fail("'{}' is not conforming or band", args.str(1));
+  const bool band = args.str(1) == "band";
+  const int order = static_cast<int>(args.integer(2, 1));
+  if (order > 2) args.fail("order must be 1 or 2");
   std::vector<double> xs;
   {
-    std::stringstream ss(argv[3]);
+    std::stringstream ss(args.str(3));
     std::string item;
-    while (std::getline(ss, item, ',')) xs.push_back(std::atof(item.c_str()) * units::mm);
+    while (std::getline(ss, item, ',')) xs.push_back(args.number(item) * units::mm);
   }
   std::vector<double> scales;
-  for (int i = 4; i < argc; ++i) scales.push_back(std::atof(argv[i]));
+  for (int i = 4; i < argc; ++i) {
+    scales.push_back(args.number(i));
+    if (!(scales.back() > 0)) args.fail("a scale must be positive");
+  }
   const char* case_env = std::getenv("VCA_CASE");
   const auto c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   const auto opts = solver::parse_solver_options(c);

@@ -18,6 +18,8 @@
 #include <vca/postproc/force.hpp>
 #include <vca/postproc/sweep.hpp>
 
+#include "bench_args.hpp"
+
 using namespace vca;
 
 namespace {
@@ -36,18 +38,19 @@ void print_row(double scale, std::size_t dofs, const postproc::SweepRow& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 4) {
-    std::fprintf(stderr, "usage: sweep_study band|conforming x_mm[,x_mm...] scale [stress_band_mm]\n");
-    return 2;
-  }
-  const bool band = std::string(argv[1]) == "band";
+  const bench::Args args(argc, argv, "sweep_study band|conforming x_mm[,x_mm...] scale [stress_band_mm]   (case: $VCA_CASE or the paper case)");
+  args.at_least(3);
+  args.at_most(4);
+  if (args.str(1) != "band" && args.str(1) != "conforming") args.fail("'{}' is not band or conforming", args.str(1));
+  const bool band = args.str(1) == "band";
   std::vector<double> xs;
   {
-    std::stringstream ss(argv[2]);
+    std::stringstream ss(args.str(2));
     std::string item;
-    while (std::getline(ss, item, ',')) xs.push_back(std::atof(item.c_str()) * units::mm);
+    while (std::getline(ss, item, ',')) xs.push_back(args.number(item) * units::mm);
   }
-  const double scale = std::atof(argv[3]);
+  const double scale = args.number(3);
+  if (!(scale > 0)) args.fail("scale must be positive");
   const char* case_env = std::getenv("VCA_CASE");
   mesh::Case c = mesh::load_case(case_env ? case_env : std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
   if (const char* cr = std::getenv("VCA_CORNER_REFINE"); cr && c.cvca) {
@@ -61,7 +64,7 @@ int main(int argc, char** argv) {
   }
   scale_mesh(c.base.mesh, scale);
   postproc::PostprocOptions po = postproc::parse_postproc_options(c);
-  if (argc > 4) po.stress_band = std::atof(argv[4]) * units::mm;
+  if (args.has(4)) po.stress_band = args.number(4) * units::mm;
   std::printf("# %s, scale %.3f, stress band %.2f mm\n# scale x_mm dofs newton F_lorentz_N F_stress_raw_N F_stress_N F_virtual_N "
               "psi_Wb L_inc_mH L_app_mH sat_fraction B_avg_max_T B_max_T Bm_min_T\n",
               band ? "band" : "conforming", scale, po.stress_band / units::mm);
