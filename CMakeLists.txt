@@ -1,6 +1,8 @@
 # vca: axisymmetric magnetostatic FEA and design verification for cylindrical voice-coil actuators.
 # Modules are built in dependency order; each folder declares its own library target:
-#   common <- mesh <- solver <- postproc <- {design, dynamics} <- casefile <- app
+#   common <- mesh <- graphics/ (raster, plot, render) ; mesh <- solver <- postproc;
+#   design, dynamics on mesh and graphics/plot; casefile on all of them; app on casefile.
+#   docs/architecture.md has the graph.
 cmake_minimum_required(VERSION 3.20)
 
 # CGAL is very slow without optimisation (NOTES-deps.md): default to Release before find_package.
@@ -19,9 +21,18 @@ option(VCA_WERROR "Treat warnings in vca code as errors" OFF)
 option(VCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VCA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VCA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VCA_ASSERTS "Check internal invariants (VCA_ASSERT) in every build type, not only Debug" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VcaWarnings)
+
+# VCA_ASSERT (common/include/vca/common/assert.hpp): on in Debug builds and with VCA_ASSERTS=ON,
+# for every target alike (inline code must see one definition).
+if(VCA_ASSERTS)
+  add_compile_definitions(VCA_ENABLE_ASSERTS)
+else()
+  add_compile_definitions($<$<CONFIG:Debug>:VCA_ENABLE_ASSERTS>)
+endif()
 
 if(VCA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -35,6 +46,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(mesh)
+add_subdirectory(graphics)
 add_subdirectory(solver)
 add_subdirectory(postproc)
 add_subdirectory(design)
