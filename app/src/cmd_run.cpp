@@ -18,6 +18,8 @@
 #include <vca/common/units.hpp>
 #include <vca/design/optimize.hpp>
 #include <vca/design/settings.hpp>
+#include <vca/design/verify.hpp>
+#include <vca/mesh/model.hpp>
 #include <vca/dynamics/params.hpp>
 #include <vca/dynamics/report.hpp>
 #include <vca/dynamics/simulate.hpp>
@@ -33,10 +35,14 @@
 #include "mesh_report.hpp"
 #include "render_stage.hpp"
 #include "solve_report.hpp"
+#include "verify_stage.hpp"
 
 namespace vca::app {
 
 namespace {
+
+/// Front designs verified by `vca run` (issue 12: 24, the knee included).
+constexpr std::size_t kRunVerifyCandidates = 24;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -149,6 +155,64 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                            {"evaluations", res.nsga.evaluations},
                            {"front_size", res.front.size()},
                            {"wall_s", seconds_since(t0)}};
+
+    // [6] FEA verification of a spread of the front (issue 12): only a passing design is
+    // recommended; its full sweep and step response follow.
+    t0 = std::chrono::steady_clock::now();
+    VerifyRequest rq;
+    rq.pareto = out.staged("optimize/pareto.csv").string();
+    rq.rows = fmt::format("spread:{}", kRunVerifyCandidates);
+    const VerifyRun vr = run_verify_stage(c, rq, out, "verify/");
+    nlohmann::ordered_json vj = {{"candidates", vr.candidates.size()},
+                                 {"verified", vr.verified},
+                                 {"pass", vr.passed},
+                                 {"wall_s", vr.wall_s}};
+    if (vr.recommended) {
+      const auto& cand = vr.candidates[*vr.recommended];
+      vj["recommended"] = nlohmann::ordered_json::parse(
+          design::candidate_json_text(cand, vr.verdicts[*vr.recommended]));
+      fmt::print("[verify]   {} of {} front designs pass by FEA; recommended: {}\n", vr.passed, vr.candidates.size(),
+                 cand.label);
+      // The recommended design's full sweep (the case's [sweep] positions, rescaled to its stroke).
+      const mesh::Model rec = mesh::cvca_model(cand.geometry.cvca, c.model.base.materials, c.mesh_spec.controls,
+                                               c.mesh_spec.boundary, c.name() + "_recommended", c.file.string());
+      postproc::SweepOptions rso = casefile::sweep_options(c);
+      const postproc::SweepResult rs = postproc::run_sweep(rec, rso);
+      postproc::write_sweep_outputs(out, "recommended/sweep/", rs);
+      out.write_text("recommended/cvca.toml", "[case]\nname = \"" + rec.name + "\"\n\n" +
+                                                  design::cvca_toml_text(cand.geometry.cvca));
+      if (dyn_params) {
+        const dynamics::ActuatorTables tables =
+            dynamics::read_tables(out.staged("recommended/sweep/table.csv"), dyn_params->L_kind);
+        const dynamics::SimResult sim = dynamics::simulate(*dyn_params, tables);
+        dynamics::write_simulation(out, *dyn_params, tables, sim, "recommended/simulate/");
+        vj["recommended_simulate"] = nlohmann::ordered_json::parse(dynamics::summary_json(*dyn_params, tables, sim));
+      }
+    } else {
+      vj["recommended"] = nullptr;
+      if (vr.closest) {
+        const auto& cand = vr.candidates[*vr.closest];
+        vj["closest_to_passing"] =
+            nlohmann::ordered_json::parse(design::candidate_json_text(cand, vr.verdicts[*vr.closest]));
+        fmt::print("[verify]   NO front design passes by FEA ({} verified); closest: {} ({}) - nothing is recommended\n",
+                   vr.verified, cand.label, vr.verdicts[*vr.closest].details.front());
+      } else {
+        fmt::print("[verify]   NO front design could be verified - nothing is recommended\n");
+      }
+    }
+    summary["verify"] = vj;
+  }
+
+  // [7] The case's own design (the paper's Table 3) by the same verdict, beside the front's.
+  if (c.model.cvca) {
+    const auto t1 = std::chrono::steady_clock::now();
+    VerifyRequest rq;
+    const VerifyRun vr = run_verify_stage(c, rq, out, "verify_case/");
+    const auto& v = vr.verdicts.front();
+    fmt::print("[verify]   the case's own design: {}{}\n", v.pass ? "PASS" : "FAIL",
+               v.pass ? "" : " - " + v.details.front());
+    summary["verify_case"] = nlohmann::ordered_json::parse(design::candidate_json_text(vr.candidates.front(), v));
+    summary["verify_case"]["wall_s"] = seconds_since(t1);
   }
 
   summary["wall_s"] = seconds_since(t_all);

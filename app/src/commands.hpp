@@ -22,5 +22,6 @@ void register_simulate(CLI::App& app, Action& action);  // cmd_simulate.cpp (iss
 void register_identify(CLI::App& app, Action& action);  // cmd_identify.cpp (issue 7)
 void register_render(CLI::App& app, Action& action);    // cmd_render.cpp (issue 5)
 void register_sweep(CLI::App& app, Action& action);     // cmd_sweep.cpp (issue 4)
+void register_verify(CLI::App& app, Action& action);    // cmd_verify.cpp (issue 12)
 
 }  // namespace vca::app

@@ -23,7 +23,7 @@ Case load_case(const std::filesystem::path& file) {
   const std::string fname = file.string();
   const toml::table root = TomlReader::parse_file(file);
   TomlReader top(fname, root);
-  c.model = detail::read_model(top, file, c.sweep);
+  c.model = detail::read_model(top, file, c.sweep, c.mesh_spec);
   c.solver = detail::read_solver(root, fname);
   c.post = detail::read_postproc(root, fname);
   c.render = detail::read_render(root, fname);

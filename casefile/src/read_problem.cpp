@@ -262,43 +262,10 @@ std::vector<double> read_positions(TomlReader& r, const std::string& file) {
   return v;
 }
 
-/// Automatic domain: the semicircle centre and radius (or the box) are fixed once from the
-/// model's extent over the whole sweep, so that every position uses the same domain.
-void complete_boundary(BoundarySpec& b, const Box& model, const std::string& file) {
-  const double zc = b.center_z.value_or(0.5 * (model.z0 + model.z1));
-  const double far = std::max({std::hypot(model.r1, model.z0 - zc), std::hypot(model.r1, model.z1 - zc)});
-  if (b.shape == DomainShape::Semicircle) {
-    b.center_z = zc;
-    const double needed = far;
-    if (b.radius == 0) b.radius = b.padding_factor * needed;
-    if (b.radius < needed * (1 + 1e-9))
-      throw InputError(file, "boundary.radius_mm", 0,
-                       fmt::format("the domain (radius {} mm about z = {} mm) does not enclose the model "
-                                   "(needs more than {:.6g} mm): a region or coil lies outside the domain",
-                                   b.radius / mm, zc / mm, needed / mm));
-  } else {
-    if (!b.box) {
-      const double pad = (b.padding_factor - 1) * std::max(model.r1, model.z1 - model.z0);
-      b.box = Box{0, model.r1 + pad, model.z0 - pad, model.z1 + pad};
-    }
-    const Box& d = *b.box;
-    if (model.r1 > d.r1 || model.z0 < d.z0 || model.z1 > d.z1)
-      throw InputError(file, "boundary.box_mm", 0, "a region or coil lies outside the domain box");
-  }
-}
-
-void apply_mesh_defaults(MeshControls& m, const Box& model, const BoundarySpec& b) {
-  const double L = std::max(model.r1 - model.r0, model.z1 - model.z0);
-  if (m.size == 0) m.size = L / 30;  // about 30 elements across the model
-  if (m.max_size == 0) {
-    const double extent = b.shape == DomainShape::Semicircle ? b.radius : std::max(b.box->r1, b.box->z1 - b.box->z0);
-    m.max_size = std::max(m.size, extent / 8);
-  }
-}
-
 }  // namespace
 
-mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep) {
+mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep,
+                               MeshSpec& as_read) {
   Model c;
   c.source = file.string();
   const std::string fname = file.string();
@@ -324,6 +291,7 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
   // Mesh controls are read before the geometry (arc discretisation needs max_segment_deg).
   MeshControls user_mesh;
   read_mesh(top, user_mesh);
+  as_read.controls = user_mesh;
 
   if (top.has("cvca") && (top.has("region") || top.has("coil") || top.has("magnet")))
     top.fail("cvca", "give either a [cvca] block or [[region]]/[[coil]]/[[magnet]] tables, not both");
@@ -354,6 +322,7 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
     if (reg.mesh_size > 0) pb.mesh.region_size[reg.name] = reg.mesh_size;
 
   read_boundary(top, pb.boundary);
+  as_read.boundary = pb.boundary;
 
   // Sweep positions and currents.
   if (auto sw = top.sub_opt("sweep")) {
@@ -397,9 +366,7 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
       model = {std::min(model.r0, b.r0), std::max(model.r1, b.r1), std::min(model.z0, b.z0), std::max(model.z1, b.z1)};
     }
   }
-  complete_boundary(pb.boundary, model, fname);
-  apply_mesh_defaults(pb.mesh, model, pb.boundary);
-  pb.finalise(fname);
+  complete_domain(pb, model, fname);
   // Every position of the sweep must give a valid problem (no overlaps as regions move).
   if (!c.cvca)
     for (double x : sweep.x) c.problem_at(x);

@@ -20,7 +20,7 @@ const toml::table* section(const toml::table& root, const std::string& file, con
 mesh::MaterialSpec read_material(TomlReader& r, const std::string& name, const std::filesystem::path& base_dir,
                                  bool builtin);
 /// [cvca] or [[region]]/[[coil]]/[[magnet]], [materials], [mesh], [boundary], [sweep], [case].
-mesh::Model read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep);
+mesh::Model read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep, MeshSpec& as_read);
 solver::SolverOptions read_solver(const toml::table& root, const std::string& file);
 postproc::PostprocOptions read_postproc(const toml::table& root, const std::string& file);
 RenderSettings read_render(const toml::table& root, const std::string& file);

@@ -1,7 +1,86 @@
 // mesh::Model: the problem at coil position x (a CVCA rebuilt, a generic problem shifted).
 #include <vca/mesh/model.hpp>
 
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include <vca/common/error.hpp>
+#include <vca/common/units.hpp>
+
 namespace vca::mesh {
+
+namespace {
+
+using units::mm;
+
+/// Automatic domain: the semicircle centre and radius (or the box) are fixed once from the
+/// model's extent over the whole sweep, so that every position uses the same domain.
+void complete_boundary(BoundarySpec& b, const Box& model, const std::string& file) {
+  const double zc = b.center_z.value_or(0.5 * (model.z0 + model.z1));
+  const double far = std::max({std::hypot(model.r1, model.z0 - zc), std::hypot(model.r1, model.z1 - zc)});
+  if (b.shape == DomainShape::Semicircle) {
+    b.center_z = zc;
+    const double needed = far;
+    if (b.radius == 0) b.radius = b.padding_factor * needed;
+    if (b.radius < needed * (1 + 1e-9))
+      throw InputError(file, "boundary.radius_mm", 0,
+                       fmt::format("the domain (radius {} mm about z = {} mm) does not enclose the model "
+                                   "(needs more than {:.6g} mm): a region or coil lies outside the domain",
+                                   b.radius / mm, zc / mm, needed / mm));
+  } else {
+    if (!b.box) {
+      const double pad = (b.padding_factor - 1) * std::max(model.r1, model.z1 - model.z0);
+      b.box = Box{0, model.r1 + pad, model.z0 - pad, model.z1 + pad};
+    }
+    const Box& d = *b.box;
+    if (model.r1 > d.r1 || model.z0 < d.z0 || model.z1 > d.z1)
+      throw InputError(file, "boundary.box_mm", 0, "a region or coil lies outside the domain box");
+  }
+}
+
+void apply_mesh_defaults(MeshControls& m, const Box& model, const BoundarySpec& b) {
+  const double L = std::max(model.r1 - model.r0, model.z1 - model.z0);
+  if (m.size == 0) m.size = L / 30;  // about 30 elements across the model
+  if (m.max_size == 0) {
+    const double extent = b.shape == DomainShape::Semicircle ? b.radius : std::max(b.box->r1, b.box->z1 - b.box->z0);
+    m.max_size = std::max(m.size, extent / 8);
+  }
+}
+
+}  // namespace
+
+void complete_domain(Problem& pb, const Box& extent, const std::string& source) {
+  complete_boundary(pb.boundary, extent, source);
+  apply_mesh_defaults(pb.mesh, extent, pb.boundary);
+  pb.finalise(source);
+}
+
+Model cvca_model(const CvcaParams& p, const std::map<std::string, MaterialSpec>& materials,
+                 const MeshControls& user_mesh, const BoundarySpec& boundary, const std::string& name,
+                 const std::string& source) {
+  p.validate(source);
+  Model c;
+  c.name = name;
+  c.source = source;
+  c.cvca = p;
+  Problem pb = build_cvca(p, p.x);
+  const MeshControls defaults = pb.mesh;
+  pb.materials = materials;
+  // User controls override the CVCA defaults key by key.
+  pb.mesh = user_mesh;
+  for (const auto& [k, v] : defaults.region_size) pb.mesh.region_size.try_emplace(k, v);
+  if (user_mesh.size == 0) pb.mesh.size = defaults.size;
+  if (user_mesh.refine.empty()) pb.mesh.refine = defaults.refine;
+  pb.name = name;
+  pb.boundary = boundary;
+  // The domain covers the coil's whole travel band, so every position uses the same domain.
+  complete_domain(pb, build_cvca(p, 0.0, CoilModel::Band).model_box(), source);
+  c.base = std::move(pb);
+  return c;
+}
+
 
 Problem Model::problem_at(double x, CoilModel model) const {
   Problem p;

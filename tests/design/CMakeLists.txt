@@ -7,3 +7,6 @@ vca_add_gtest(test_design
           test_circuit.cpp test_cvca_problem.cpp test_candidate.cpp
           test_optimize.cpp test_candidate_geometry.cpp test_pareto_csv.cpp
   DEPS vca::design vca::casefile PkgConfig::STB nlohmann_json::nlohmann_json)
+
+# vca verify (issue 12): FEA screening sweeps of constructed candidates (~10 s): label case.
+vca_add_gtest(test_verify SOURCES test_verify.cpp DEPS vca::design vca::casefile LABEL case)

@@ -35,10 +35,18 @@ struct RenderSettings {
   bool mirror_image = true;     ///< also write flux_density_mirror.png (the full r-z plane)
 };
 
+/// [mesh] and [boundary] as written (before the automatic domain and sizes are filled in), so
+/// that other geometries (verification candidates) are meshed with the case's controls.
+struct MeshSpec {
+  mesh::MeshControls controls;
+  mesh::BoundarySpec boundary;
+};
+
 struct Case {
   std::filesystem::path file;
   mesh::Model model;                     ///< [cvca] or [[region]]/[[coil]]/[[magnet]], [materials], [mesh], [boundary]
   SweepSpec sweep;                       ///< [sweep]
+  MeshSpec mesh_spec;                    ///< [mesh], [boundary] as read
   solver::SolverOptions solver;          ///< [solver]
   postproc::PostprocOptions post;        ///< [postproc]
   RenderSettings render;                 ///< [render]

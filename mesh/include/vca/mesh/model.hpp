@@ -2,6 +2,7 @@
 // What a case describes geometrically: a CVCA from the paper's design variables ([cvca]) or a
 // generic problem, and the problem at any coil position x. Built by vca::casefile::load_case (the
 // only reader of case files); libraries take a Model and option structs, never the parsed file.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -24,5 +25,17 @@ struct Model {
   /// The stroke [0, s] of a CVCA; generic cases have none.
   std::optional<double> stroke() const { return cvca ? std::optional(cvca->s) : std::nullopt; }
 };
+
+/// Complete a problem's domain for the model extent @p extent (the bounding box over every
+/// position it will be solved at): the automatic semicircle or box of the boundary, the automatic
+/// mesh sizes, then Problem::finalise(). InputError naming @p source if a region lies outside.
+void complete_domain(Problem& pb, const Box& extent, const std::string& source);
+
+/// A [cvca] model exactly as load_case builds one: the problem at p.x with @p materials, the
+/// user's mesh controls @p user_mesh over the CVCA defaults, the boundary @p boundary completed
+/// over the coil's travel band. InputError (naming @p source) when p cannot make an actuator.
+Model cvca_model(const CvcaParams& p, const std::map<std::string, MaterialSpec>& materials,
+                 const MeshControls& user_mesh, const BoundarySpec& boundary, const std::string& name,
+                 const std::string& source);
 
 }  // namespace vca::mesh
