@@ -53,3 +53,10 @@ foreach(b bench_sweep sweep_study)
   target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vca_set_warnings(${b})
 endforeach()
+
+# vca verify (issue 12): K candidates x P screening positions, the cost per candidate split.
+#   ./build/bench/bench_verify [K = 50] [P = 14] [threads]
+add_executable(bench_verify bench_verify.cpp)
+target_link_libraries(bench_verify PRIVATE vca::design vca::casefile)
+target_compile_definitions(bench_verify PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vca_set_warnings(bench_verify)

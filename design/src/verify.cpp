@@ -204,6 +204,7 @@ std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const s
           so.solver = o.solver;
           so.post = o.post;
           so.post.threads = 1;
+          so.post.apparent_inductance = false;  // L_app is not part of the verdict (L_inc is reported)
           postproc::SweepResult r = postproc::run_sweep(model, so);
           v.I = so.currents.front();
           judge(s, o, cand, r, v);

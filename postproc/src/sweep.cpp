@@ -143,7 +143,8 @@ SweepRow evaluate_row(solver::MagnetostaticSolver& sv, const solver::Solution& s
   // (T3.9): L_inc with the Newton factor in hand (T2.27), L_app frozen (T2.28).
   t0 = Clock::now();
   row.L_inc = solver::coil_flux_linkage(m, q, cl, sv.incremental_response(coil));
-  row.L_app = solver::coil_flux_linkage(m, q, cl, sv.frozen_response(s, coil));
+  row.L_app = po.apparent_inductance ? solver::coil_flux_linkage(m, q, cl, sv.frozen_response(s, coil))
+                                     : std::numeric_limits<double>::quiet_NaN();
   if (timings) timings->inductance += since(t0);
   t0 = Clock::now();
   row.sat = sat.analyze(s.A);

@@ -40,6 +40,9 @@ struct PostprocOptions {
   /// Sweep: start each position from the linear extrapolation 2 A_k - A_{k-1} of the two previous
   /// solutions in its block (else from A_k).
   bool extrapolate = true;
+  /// Compute L_app (T2.28: a second factorisation per position). Screening sweeps (vca verify)
+  /// switch it off: L_app_mH is then NaN.
+  bool apparent_inductance = true;
   /// Sweep: worker threads; 0 = vca::default_thread_count() (VCA_THREADS or the cores).
   unsigned threads = 0;
 
