@@ -31,6 +31,7 @@ void register_mesh(CLI::App& app, Action& action) {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
       const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
+      if (o->x_mm) c.model.check_position(x, "--x");  // as the case's x_mm: finite, in the stroke
       const mesh::Problem pb = c.model.problem_at(x);
       mesh::MeshStats stats;
       const mesh::TriMesh m = mesh::generate_mesh(pb, &stats);

@@ -40,6 +40,7 @@ void register_render(CLI::App& app, Action& action) {
       if (o->window) settings.options.window = parse_window_mm(*o->window, "--window");
       if (o->no_mirror) settings.mirror_image = false;
       const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
+      if (o->x_mm) c.model.check_position(x, "--x");  // as the case's x_mm: finite, in the stroke
       const SolveRun run = run_solve(c, x);
       OutputDir out(o->out);
       const auto j = write_render_outputs(out, "", c, run, settings);

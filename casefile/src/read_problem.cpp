@@ -378,11 +378,7 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
       sweep.x = {0.0};
     }
   }
-  if (c.cvca)
-    for (std::size_t i = 0; i < sweep.x.size(); ++i)
-      if (sweep.x[i] < -1e-12 || sweep.x[i] > c.cvca->s * (1 + 1e-12))
-        throw InputError(fname, "sweep", 0,
-                         fmt::format("position {} mm lies outside the stroke [0, {}] mm", sweep.x[i] / mm, c.cvca->s / mm));
+  for (double x : sweep.x) c.check_position(x, "sweep");
 
   // The domain is fixed from the extent over the whole sweep (the coil band for a CVCA, the
   // moving regions at every position for a generic case).

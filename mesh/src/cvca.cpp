@@ -3,9 +3,19 @@
 #include <vca/common/error.hpp>
 #include <vca/common/units.hpp>
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace vca::mesh {
+
+void check_in_stroke(double x, double s, const std::string& file, const std::string& key) {
+  if (!std::isfinite(x))
+    throw InputError(file, key, 0, fmt::format("coil position {} is not a finite number of mm", x / units::mm));
+  if (x < -1e-12 || x > s * (1 + 1e-12))
+    throw InputError(file, key, 0,
+                     fmt::format("coil position {} mm lies outside the stroke [0, {}] mm", x / units::mm, s / units::mm));
+}
 
 void CvcaParams::validate(const std::string& file) const {
   auto need_pos = [&](double v, const char* key) {
@@ -39,9 +49,7 @@ void CvcaParams::validate(const std::string& file) const {
     throw InputError(file, "cvca.s_mm", 0,
                      fmt::format("stroke s = {} mm exceeds x3 + l_m = {} mm: the coil would hit the bottom plate at x = 0",
                                  s / units::mm, (x3 + l_m) / units::mm));
-  if (x < -1e-12 || x > s * (1 + 1e-12))
-    throw InputError(file, "cvca.x_mm", 0,
-                     fmt::format("coil position {} mm lies outside the stroke [0, {}] mm", x / units::mm, s / units::mm));
+  check_in_stroke(x, s, file, "cvca.x_mm");
   if (current_given && !(std::abs(I) >= 0)) throw InputError(file, "cvca.I_A", 0, "must be a number");
 }
 

@@ -172,11 +172,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       throw InputError(file, "sweep.x_mm", 0,
                        fmt::format("positions must be strictly increasing ({} mm after {} mm)", res.x[i] / units::mm,
                                    res.x[i - 1] / units::mm));
-  if (c.cvca)
-    for (double x : res.x)
-      if (x < -1e-12 || x > c.cvca->s * (1 + 1e-12))
-        throw InputError(file, "sweep", 0,
-                         fmt::format("position {} mm lies outside the stroke [0, {}] mm", x / units::mm, c.cvca->s / units::mm));
+  for (double x : res.x) c.check_position(x, "sweep");
   for (const auto& r : c.base.regions)
     if (r.moves)
       throw InputError(file, fmt::format("region '{}'", r.name), 0,
@@ -231,7 +227,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   res.timings.saturation += since(t0);
 
   const std::size_t nx = res.x.size(), nI = res.currents.size();
-  const int qdeg = std::max(4, m.order + 2);  // the solver's coil rule (exact for P2, T2.19)
+  const int qdeg = solver::coil_quadrature_degree(m.order);  // the solver's coil rule (T2.19)
 
   // --- psi_magnet(x) and its exact derivative (T3.7), (T3.8) on the zero-current field.
   std::vector<double> psi_m(nx), kB_exact(nx);

@@ -5,6 +5,7 @@
 #include <vca/solver/quadrature.hpp>
 #include <vca/solver/shape.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -66,6 +67,8 @@ std::vector<mesh::Point> clip_triangle(const mesh::Point& a, const mesh::Point& 
 // (T2.19): unwindowed coils use the element rule on the isoparametric element; windowed coils
 // integrate over clip(T, window), fan-triangulated, mapped back to the parent's reference
 // coordinates by the inverse affine map.
+int coil_quadrature_degree(int order) { return std::max(4, order + 2); }
+
 CoilQuadrature coil_quadrature(const mesh::TriMesh& mesh, const mesh::Coil& coil, int degree) {
   const TriangleRule& rule = triangle_rule(degree);
   CoilQuadrature cq;

@@ -69,7 +69,7 @@ struct MagnetostaticSolver::Impl {
                                           static_cast<Eigen::Index>(mesh.nodes.size()));
     coil_q.clear();
     F_coil_unit.clear();
-    const int degree = std::max(4, mesh.order + 2);
+    const int degree = coil_quadrature_degree(mesh.order);
     for (const mesh::Coil& c : problem.coils) {
       coil_q.push_back(vca::solver::coil_quadrature(mesh, c, degree));
       const CoilQuadrature& q = coil_q.back();

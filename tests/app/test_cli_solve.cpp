@@ -46,3 +46,16 @@ TEST(CliSolve, UnknownSolverKeyExitsTwoAndWritesNothing) {
   EXPECT_NE(r.output.find("solver.newton_tol"), std::string::npos) << r.output;
   expect_no_output(dir);
 }
+
+// --x is checked like the case's x_mm (issue 11.3): NaN, inf or outside the stroke [0, 65] mm is
+// an input error (exit 2) naming --x, before any meshing; nothing is written.
+TEST(CliSolve, BadXIsAnInputErrorNamingX) {
+  for (const char* cmd : {"mesh", "solve", "render"})
+    for (const char* x : {"nan", "inf", "-1", "65.5"}) {
+      const auto dir = fresh_dir(std::string("cli_bad_x_") + cmd);
+      const auto r = run_vca(std::string(cmd) + " " + source("cases/paper_cvca.toml") + " --x " + x + " -o " + dir.string());
+      EXPECT_EQ(r.code, 2) << cmd << " --x " << x << ": " << r.output;
+      EXPECT_NE(r.output.find("--x"), std::string::npos) << r.output;
+      expect_no_output(dir);
+    }
+}

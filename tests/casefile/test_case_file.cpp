@@ -334,6 +334,8 @@ x3_mm = 6
   EXPECT_EQ(e.key(), "cvca.c_mm");
   e = expect_case_error("stroke.toml", base + "c_mm = 2\nx_mm = 70\n");
   EXPECT_EQ(e.key(), "cvca.x_mm");
+  e = expect_case_error("nan.toml", base + "c_mm = 2\nx_mm = nan\n");  // one stroke check: finite too
+  EXPECT_EQ(e.key(), "cvca.x_mm");
   e = expect_case_error("both.toml", base + "c_mm = 2\nI_A = 1.8\n");
   EXPECT_EQ(e.key(), "cvca.I_A");
 }

@@ -52,6 +52,12 @@ enum class CoilModel {
   Band,        ///< the coil's travel band is one air region; the coil is a window in it
 };
 
+/// The one check of a coil position: @p x [m] must be a finite number in the stroke [0, @p s]
+/// (1e-12 relative slack at the ends). Throws InputError(file, key) otherwise; the reason names
+/// the position in mm and the stroke. Used for [cvca] x_mm, [sweep] positions, run_sweep() and
+/// `--x` on the command line (through Model::check_position).
+void check_in_stroke(double x, double s, const std::string& file, const std::string& key);
+
 /// Regions, coil and magnet of the CVCA at coil position @p x [m] (materials not included).
 Problem build_cvca(const CvcaParams& p, double x, CoilModel model = CoilModel::Conforming);
 

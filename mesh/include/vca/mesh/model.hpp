@@ -23,6 +23,10 @@ struct Model {
   double default_x() const { return cvca ? cvca->x : 0.0; }
   /// The stroke [0, s] of a CVCA; generic cases have none.
   std::optional<double> stroke() const { return cvca ? std::optional(cvca->s) : std::nullopt; }
+  /// The one check of a coil position @p x [m] given under @p key (e.g. "--x", "sweep"): a finite
+  /// number, and for a CVCA inside the stroke [0, s] (check_in_stroke). Throws InputError naming
+  /// @p key and this model's source file.
+  void check_position(double x, const std::string& key) const;
 };
 
 }  // namespace vca::mesh

@@ -28,6 +28,11 @@ struct CoilQuadrature {
   double volume = 0;  ///< sum of dV = 2 pi int r dA [m^3]
 };
 
+/// The coil rule's degree for elements of order @p order: max(4, order + 2), exact for the P2 load,
+/// flux linkage and force (T2.19). The one rule: the solver's coil loads and the sweep's
+/// zero-current linkages (psi_magnet, k_B exact) both use it.
+int coil_quadrature_degree(int order);
+
 /// Throws vca::SolverError if a window cuts a curved (non-affine) element.
 CoilQuadrature coil_quadrature(const mesh::TriMesh& mesh, const mesh::Coil& coil, int degree = 4);
 
