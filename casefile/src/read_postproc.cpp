@@ -7,7 +7,7 @@
 
 namespace vca::casefile {
 
-// [postproc]: B_knee_T, disc_diameter_mm, sample_spacing_mm, stress_band_mm, demag_margin, coil,
+// [postproc]: B_knee_T, disc_diameter_mm, sample_spacing_mm, stress_band_mm, sat_threshold, demag_margin, coil,
 // block_positions, extrapolate, threads.
 postproc::PostprocOptions detail::read_postproc(const toml::table& root, const std::string& file) {
   postproc::PostprocOptions o;
@@ -22,6 +22,9 @@ postproc::PostprocOptions detail::read_postproc(const toml::table& root, const s
     r.fail("sample_spacing_mm", fmt::format("must not exceed half the disc diameter ({} mm): a disc would hold "
                                             "too few samples", o.disc_diameter / 2 / units::mm));
   o.stress_band = r.get_nonnegative("stress_band_mm", o.stress_band / units::mm) * units::mm;
+  o.sat_threshold = r.get_double("sat_threshold", o.sat_threshold);
+  if (!(o.sat_threshold > 0 && o.sat_threshold < 1))
+    r.fail("sat_threshold", "must lie strictly between 0 and 1 (a volume fraction of an iron region; T3.16)");
   o.demag_margin = r.get_nonnegative("demag_margin", o.demag_margin);
   if (o.demag_margin >= 1) r.fail("demag_margin", "must be below 1 (a fraction of |H_knee|)");
   o.coil = r.get_string("coil", o.coil);
