@@ -10,6 +10,7 @@
 #include <vca/postproc/evaluate.hpp>
 #include <vca/postproc/force.hpp>
 #include <vca/postproc/nodal_field.hpp>
+#include <vca/postproc/solve_at.hpp>
 #include <vca/solver/blas_info.hpp>
 #include <vca/solver/coil_quadrature.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -29,33 +31,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-/// The driven coil: [postproc] coil by name, else the first coil whose window moves, else coil 0.
-std::size_t driven_coil(const mesh::Model& c, const PostprocOptions& po) {
-  const auto& coils = c.base.coils;
-  if (coils.empty()) throw InputError(c.source, "coil", 0, "the case has no coil: nothing to sweep");
-  if (!po.coil.empty()) {
-    for (std::size_t k = 0; k < coils.size(); ++k)
-      if (coils[k].name == po.coil) return k;
-    throw InputError(c.source, "postproc.coil", 0, fmt::format("no coil named '{}'", po.coil));
-  }
-  if (c.cvca) return 0;
-  for (std::size_t k = 0; k < coils.size(); ++k)
-    if (coils[k].moves && coils[k].window) return k;
-  return 0;
-}
-
-struct Setup {
-  const mesh::Model& c;
-  std::size_t coil = 0;
-  double sign = 1;
-  /// The problem at position x with the driven coil carrying I (reference direction) [m, A].
-  mesh::Problem problem(double x, double I) const {
-    mesh::Problem p = c.problem_at(x, c.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming);
-    p.coils[coil].current = sign * I;
-    return p;
-  }
-};
 
 /// One solver per worker thread, handed out to blocks of positions.
 struct Worker {
@@ -179,10 +154,9 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
                        "vca sweep needs one fixed mesh: regions may not move (give the driven coil a window_mm "
                        "inside a band region and set moves = true on the coil)");
 
-  Setup setup{c};
-  setup.coil = driven_coil(c, po);
+  const PositionSetup setup = position_setup(c, po);
+  if (!setup.has_coil) driven_coil(c, po);  // throws: nothing to sweep
   const mesh::Coil& coil0 = c.base.coils[setup.coil];
-  setup.sign = c.cvca ? c.cvca->coil_sign : 1.0;
   res.coil_name = coil0.name;
   res.coil_sign = setup.sign;
   res.coil_model = c.cvca ? "band" : (coil0.window ? "window" : "region");
@@ -198,48 +172,35 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   // factors depend on the thread split; the default simplicial factorisation uses no BLAS.
   solver::set_blas_threads(1);
 
-  // --- The fixed mesh and the field with the coil's own current zero (magnets, other coils on).
-  mesh::Problem p0 = setup.problem(res.x.front(), 0.0);
-  solver::apply_order(res.solver_options, p0);
-  auto t0 = Clock::now();
-  auto mesh_ptr = std::make_shared<mesh::TriMesh>(mesh::generate_mesh(p0));
-  res.timings.mesh = since(t0);
-  res.mesh = mesh_ptr;
-  const mesh::TriMesh& m = *mesh_ptr;
-  t0 = Clock::now();
-  solver::MagnetostaticSolver sv0(p0, m, res.solver_options);
-  res.timings.setup += since(t0);
-  t0 = Clock::now();
-  solver::Solution sol0;
+  // --- The fixed mesh and the field with the coil's own current zero (magnets, other coils on):
+  // zero_current_field(), shared with solve_at().
+  ZeroCurrentField zero;
   try {
-    sol0 = sv0.solve();
+    zero = zero_current_field(setup, res.x.front(), res.solver_options, po);
   } catch (const solver::ConvergenceError& e) {
     throw solver::ConvergenceError(fmt::format("{} (coil current zero): {}", where(res.x.front(), 0.0), e.what()),
                                    e.history());
   }
-  res.timings.magnet_solve = since(t0);
+  res.timings.mesh = zero.t_mesh;
+  res.timings.setup += zero.t_setup;
+  res.timings.magnet_solve = zero.t_solve;
+  res.timings.saturation += zero.t_saturation;
+  res.mesh = zero.mesh;
+  const mesh::TriMesh& m = *zero.mesh;
+  const mesh::Problem& p0 = zero.problem;
+  const solver::Solution& sol0 = zero.solution;
   res.A_magnet = sol0.A;
-  res.dofs = sv0.dofs();
-  res.linear_solver = sv0.linear_solver_description();
-  t0 = Clock::now();
-  const SaturationAnalyzer analyzer(sv0, po);  // mesh-only data; sv0 is not used by the workers
-  const std::vector<char> free_air = free_air_elements(sv0, setup.coil);
-  res.timings.saturation += since(t0);
+  res.dofs = zero.solver->dofs();
+  res.linear_solver = zero.solver->linear_solver_description();
+  const SaturationAnalyzer& analyzer = *zero.analyzer;  // mesh-only data; zero.solver is not used by the workers
+  const std::vector<char>& free_air = zero.free_air;
 
   const std::size_t nx = res.x.size(), nI = res.currents.size();
-  const int qdeg = solver::coil_quadrature_degree(m.order);  // the solver's coil rule (T2.19)
 
   // --- psi_magnet(x) and its exact derivative (T3.7), (T3.8) on the zero-current field.
   std::vector<double> psi_m(nx), kB_exact(nx);
   parallel_for(
-      nx,
-      [&](std::size_t i) {
-        mesh::Coil cl = setup.problem(res.x[i], 1.0).coils[setup.coil];
-        cl.current = 1.0;  // +phi, 1 A: coil_force_z is then dF/dI at I = 0
-        const solver::CoilQuadrature q = solver::coil_quadrature(m, cl, qdeg);
-        psi_m[i] = setup.sign * solver::coil_flux_linkage(m, q, cl, sol0.A);
-        kB_exact[i] = setup.sign * solver::coil_force_z(m, q, cl, sol0.A);
-      },
+      nx, [&](std::size_t i) { std::tie(psi_m[i], kB_exact[i]) = magnet_linkage(m, setup, res.x[i], sol0.A); },
       threads_req);
 
   // --- The positions, in fixed blocks.
