@@ -1,7 +1,7 @@
 // vca run CASE [-o DIR]: the main job. Every stage, in data-flow order, into one directory
 // (README, "Main job"):
-//   mesh/      CGAL mesh at the case's coil position (mesh.vtu, mesh.json)
-//   solve/     nonlinear solve at that position (solution.vtu, solve.json)
+//   mesh/      CGAL mesh at the case's coil position, as `vca mesh` (mesh.vtu, mesh.json)
+//   solve/     nonlinear solve at that position on the sweep's mesh (solution.vtu, solve.json)
 //   render/    images of that solution (flux_density.png, flux_density_mirror.png, saturation.png,
 //              render.json)
 //   sweep/     K(x)/L(x) sweep over the stroke (table.csv, sweep.json)
@@ -26,6 +26,7 @@
 #include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/mesh/vtu.hpp>
+#include <vca/solver/solver_options.hpp>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -55,21 +56,27 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   const std::optional<design::DesignSettings>& design_settings = c.design;
   const std::optional<dynamics::DynamicsParams>& dyn_params = c.dynamics;
 
-  // [1] + [2] mesh and nonlinear solve at the case's position.
+  // [1] the mesh at the case's position, as `vca mesh` writes it (the coil a region of its own).
   auto t0 = std::chrono::steady_clock::now();
+  {
+    mesh::Problem pb = c.model.problem_at(x);
+    solver::apply_order(c.solver, pb);
+    mesh::MeshStats ms;
+    const mesh::TriMesh m = mesh::generate_mesh(pb, &ms);
+    out.write("mesh/mesh.vtu", [&](std::ostream& os) { mesh::write_vtu(os, m); });
+    out.write_text("mesh/mesh.json", mesh_report(c, pb, m, ms, x).dump(2) + "\n");
+    fmt::print("[mesh]     {} triangles, {} nodes (P{}), min angle {:.2f} deg\n", ms.triangles, ms.nodes, m.order,
+               ms.min_angle_deg);
+    summary["mesh"] = {{"triangles", ms.triangles}, {"nodes", ms.nodes}, {"min_angle_deg", ms.min_angle_deg}};
+  }
+  // [2] the nonlinear solve at the case's position: postproc::solve_at, the sweep's problem, mesh
+  // and sequence, so that solve.json and sweep/table.csv agree at x (issue 11.3).
   const SolveRun run = run_solve(c, x);
-  out.write("mesh/mesh.vtu", [&](std::ostream& s) { mesh::write_vtu(s, run.mesh); });
-  const auto mesh_json = mesh_report(c, run.problem, run.mesh, run.mesh_stats, x);
-  out.write_text("mesh/mesh.json", mesh_json.dump(2) + "\n");
-  fmt::print("[mesh]     {} triangles, {} nodes (P{}), min angle {:.2f} deg\n", run.mesh_stats.triangles,
-             run.mesh_stats.nodes, run.mesh.order, run.mesh_stats.min_angle_deg);
   write_solve_outputs(out, "solve/", c, run);
   const auto& s = run.solution;
-  fmt::print("[solve]    x = {:.1f} mm: {} unknowns, {} Newton iterations, B_max iron {:.3f} T, W' = {:.4g} J\n",
-             x / units::mm, s.dofs, s.newton_iterations, s.B_max_iron_T, s.coenergy_J);
-  summary["mesh"] = {{"triangles", run.mesh_stats.triangles},
-                     {"nodes", run.mesh_stats.nodes},
-                     {"min_angle_deg", run.mesh_stats.min_angle_deg}};
+  fmt::print("[solve]    x = {:.1f} mm: {} unknowns, {} Newton iterations, F = {:.4f} N, W' = {:.4g} J, {}\n",
+             x / units::mm, s.dofs, s.newton_iterations, run.at.row.F_lorentz, s.coenergy_J,
+             saturation_verdict_text(run.at.row.sat));
   const auto solve_json = solve_report(c, run);
   summary["solve"] = {{"x_mm", x / units::mm},
                       {"dofs", s.dofs},
@@ -78,14 +85,15 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                       {"coenergy_J", s.coenergy_J},
                       {"B_max_iron_T", s.B_max_iron_T},
                       {"coils", solve_json.value("coils", nlohmann::ordered_json::array())},
+                      {"saturation", solve_json["saturation"]["verdict"]},
                       {"wall_s", seconds_since(t0)}};
 
   // [2b] images of that solution (issue 5).
   t0 = std::chrono::steady_clock::now();
   const auto rj = write_render_outputs(out, "render/", c, run, render_settings);
-  fmt::print("[render]   flux_density.png, {}saturation.png: iron max {:.3f} T = {:.2f} x knee{}\n",
+  fmt::print("[render]   flux_density.png, {}saturation.png: iron max {:.3f} T = {:.2f} x knee (pointwise), {}\n",
              render_settings.mirror_image ? "flux_density_mirror.png, " : "", rj["saturation"]["max_B_T"].get<double>(),
-             rj["saturation"]["max_ratio"].get<double>(), rj["saturation"]["saturated"].get<bool>() ? " (SATURATED)" : "");
+             rj["saturation"]["max_ratio"].get<double>(), saturation_verdict_text(run.at.row.sat));
   summary["render"] = {{"files", rj["files"]}, {"saturation", rj["saturation"]}, {"wall_s", seconds_since(t0)}};
 
   // [3] the K(x)/L(x) sweep over the stroke (issue 4).

@@ -1,5 +1,6 @@
-// vca solve CASE [--x MM] [-o DIR]: mesh the case at coil position x, solve the nonlinear
-// magnetostatic problem (issue 3) and write solution.vtu and solve.json.
+// vca solve CASE [--x MM] [-o DIR]: solve the nonlinear magnetostatic problem at coil position x
+// as the sweep poses it (postproc::solve_at: the sweep's mesh, issue 11.3), evaluate it (force,
+// psi, inductances, the saturation verdict) and write solution.vtu and solve.json.
 #include "commands.hpp"
 
 #include <vca/common/log.hpp>
@@ -37,9 +38,9 @@ void register_solve(CLI::App& app, Action& action) {
       out.commit();
       const auto& s = run.solution;
       fmt::print("solve: {} unknowns (P{}), {} Newton iterations, residual {:.2e}, W = {:.6g} J, W' = {:.6g} J, "
-                 "B_max iron {:.3f} T, {:.3f} s -> {}\n",
-                 s.dofs, s.order, s.newton_iterations, s.final_residual, s.energy_J, s.coenergy_J, s.B_max_iron_T,
-                 run.solve_seconds, o->out);
+                 "F = {:.6g} N, B_max iron {:.3f} T (pointwise), {}, {:.3f} s -> {}\n",
+                 s.dofs, s.order, s.newton_iterations, s.final_residual, s.energy_J, s.coenergy_J, run.at.row.F_lorentz,
+                 s.B_max_iron_T, saturation_verdict_text(run.at.row.sat), run.solve_seconds, o->out);
       return 0;
     };
   });

@@ -39,6 +39,16 @@ inline constexpr const char* kBRecovery =
     "per element node: volume-weighted mean of B_h at the node over the elements of the same region "
     "(postproc::region_recovered_B, T3.14)";
 
+/// The coil named @p coil in problem @p p as the images draw it. In a band mesh (the sweep's,
+/// and `vca solve`/`vca render`'s since issue 11.3) the coil is a window in its travel band, no
+/// region: it is drawn as an outline and the band's own outline is left out (copper or air on
+/// both sides, mu_0: no physical boundary). No window: the coil is a region (outlined as such).
+struct CoilOutline {
+  std::optional<mesh::Box> window;
+  std::string band;  ///< the band region's name
+};
+CoilOutline coil_outline(const mesh::Problem& p, const std::string& coil);
+
 /// Render the solve @p run and write `<prefix>flux_density.png`, `<prefix>saturation.png`,
 /// `<prefix>flux_density_mirror.png` (if settings.mirror_image) and `<prefix>render.json`.
 /// Returns the JSON written.

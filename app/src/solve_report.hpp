@@ -1,6 +1,9 @@
 #pragma once
-// Outputs of one magnetostatic solve (issue 3): solution.vtu and solve.json. Used by `vca solve`
-// and available to `vca run` (write_solve_outputs with a sub-directory prefix).
+// Outputs of one magnetostatic solve (issue 3): solution.vtu and solve.json. Used by `vca solve`,
+// `vca render` and `vca run` (write_solve_outputs with a sub-directory prefix). The solve itself
+// is postproc::solve_at() (issue 11.3): the problem, mesh and sequence of the sweep, so that
+// solve.json and the sweep's table.csv give the same numbers at the same x.
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -8,27 +11,38 @@
 #include <vca/common/output_dir.hpp>
 #include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
+#include <vca/postproc/solve_at.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
 namespace vca::app {
 
 /// One solve of a case at coil position x, with its mesh and timings.
 struct SolveRun {
-  mesh::Problem problem;
-  mesh::TriMesh mesh;
+  postproc::SolveAt at;      ///< the solve: mesh, zero-current field, solver, evaluation (at.row)
+  mesh::Problem problem;     ///< at x with the case's currents (= at.problem)
+  mesh::TriMesh mesh;        ///< the mesh solved on (a copy of at.mesh(): the sweep's band mesh for [cvca])
   mesh::MeshStats mesh_stats;
   solver::SolverOptions options;
-  std::unique_ptr<solver::MagnetostaticSolver> solver;  ///< kept: factor in hand for post-processing
-  solver::Solution solution;
+  const solver::MagnetostaticSolver* solver = nullptr;  ///< = &at.solver() (owned by at): factor in hand
+  solver::Solution solution;  ///< the field at x (= at.solution)
   double x = 0;              ///< [m]
-  double solve_seconds = 0;  ///< constructor + solve
+  double solve_seconds = 0;  ///< both solves and the evaluation
 };
 
-/// Mesh and solve case @p c at position @p x [m] with the case's [solver] options.
+/// Solve case @p c at position @p x [m] with the case's [solver] and [postproc] options, on the
+/// sweep's mesh (meshed at the case's first sweep position): postproc::solve_at(). Throws on a
+/// failed solve (exit 3).
 SolveRun run_solve(const casefile::Case& c, double x);
 
+/// The saturation verdict of one solution (T3.16), the block `verdict` of solve.json and
+/// render.json (the keys of sweep.json's saturation.verdict that one position has).
+nlohmann::ordered_json saturation_verdict_json(const postproc::SaturationReport& s);
+/// "SATURATED: bottom_plate 23 % of its volume above the knee" / "not saturated (...)".
+std::string saturation_verdict_text(const postproc::SaturationReport& s);
+
 /// solve.json (dofs, element_order, newton_iterations, final_residual, energy_J, coenergy_J,
-/// B_max_iron_T, plus history, timings, per-coil psi and Lorentz force).
+/// B_max_iron_T, plus history, timings, per-coil psi and Lorentz force, the driven coil's
+/// evaluation and the saturation verdict).
 nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run);
 
 /// Write `<prefix>solution.vtu` and `<prefix>solve.json` into @p out (prefix e.g. "solve/").

@@ -37,22 +37,6 @@ int title_decimals(const std::vector<double>& x) {
   return 4;
 }
 
-/// The driven coil at position x on the sweep's mesh (the same problem run_sweep builds). In a
-/// band mesh the coil is a window in its travel band, no region: it is drawn as an outline and
-/// the band's own outline is left out (copper or air on both sides, mu_0: no physical boundary),
-/// so that a frame shows what `vca render` shows at x. No window: the coil is a region.
-struct CoilOutline {
-  std::optional<mesh::Box> window;
-  std::string band;  ///< the band region's name
-};
-CoilOutline coil_outline(const casefile::Case& c, const postproc::SweepResult& r, double x) {
-  const mesh::Problem p = c.model.problem_at(x, c.model.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming);
-  for (const auto& coil : p.coils)
-    if (coil.name == r.coil_name && coil.window && coil.region >= 0)
-      return {coil.window, p.regions[static_cast<std::size_t>(coil.region)].name};
-  return {};
-}
-
 }  // namespace
 
 // Two passes over the frames: the ranges of every frame (SeriesScale), then the images. The
@@ -96,7 +80,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
     t_recovery += since(t0);
     render::PlotOptions o = fixed;
     o.title = fmt::format("{}: x = {:.{}f} mm, I = {:.2f} A", r.case_name, row.x / units::mm, decimals, row.I);
-    const CoilOutline co = coil_outline(c, r, row.x);
+    const CoilOutline co = coil_outline(c.model.problem_at(row.x, c.model.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming), r.coil_name);
     const std::optional<mesh::Box>& coil = co.window;
     if (coil) {
       o.outlines = {mesh::Polygon::rectangle(*coil)};

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "cli_fixture.hpp"
 
@@ -70,8 +71,9 @@ TEST(Cli, MainJobWritesEveryStage) {
   const auto s = read_json(dir / "solve/solve.json");
   EXPECT_EQ(j["solve"]["dofs"], s["dofs"]);
   EXPECT_DOUBLE_EQ(j["solve"]["coenergy_J"].get<double>(), s["coenergy_J"].get<double>());
-  // The sweep covers the stroke in 0.5 mm steps, and its x = 0 row is the solve stage's position:
-  // the same force within the band-mesh discretisation difference (0.5 %, docs/validation.md).
+  // The sweep covers the stroke in 0.5 mm steps, and its x = 0 row is the solve stage's position,
+  // solved the same way (postproc::solve_at, issue 11.3): the same force to 1e-9 (table.csv
+  // prints 10 significant digits).
   EXPECT_EQ(j["sweep"]["positions"], 131);
   const auto sim = read_json(dir / "simulate/sim.json");
   EXPECT_DOUBLE_EQ(j["simulate"]["sim"]["final_position_mm"].get<double>(), sim["final_position_mm"].get<double>());
@@ -81,5 +83,30 @@ TEST(Cli, MainJobWritesEveryStage) {
   std::getline(table, row0);
   const double F0 = std::stod(row0.substr(row0.find(',', row0.find(',') + 1) + 1));
   const double F_solve = s["coils"][0]["F_lorentz_N"].get<double>();
-  EXPECT_NEAR(F0, F_solve, 5e-3 * std::abs(F_solve));
+  EXPECT_NEAR(F0, F_solve, 1e-9 * std::abs(F_solve));
+  EXPECT_EQ(s["driven_coil"]["F_lorentz_N"].get<double>(), F_solve);
+  EXPECT_TRUE(s["driven_coil"]["F_virtual_N"].is_null());  // needs neighbouring positions
+  // One saturation verdict (T3.16): solve.json, render.json and the sweep's x = 0 row agree.
+  const auto rj = read_json(dir / "render/render.json");
+  const auto col = [&](const std::string& name) {
+    std::stringstream hs(header), rs(row0);
+    std::string h, v;
+    while (std::getline(hs, h, ',') && std::getline(rs, v, ','))
+      if (h == name) return std::stod(v);
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  const bool sat_sweep = col("saturated") != 0;
+  const double frac_sweep = col("sat_region_fraction");
+  EXPECT_EQ(s["saturation"]["saturated"].get<bool>(), sat_sweep);
+  EXPECT_EQ(rj["saturation"]["saturated"].get<bool>(), sat_sweep);
+  EXPECT_EQ(rj["saturation"]["verdict"], s["saturation"]["verdict"]);
+  EXPECT_NEAR(s["saturation"]["worst_fraction"].get<double>(), frac_sweep, 1e-9);
+  EXPECT_NEAR(rj["saturation"]["worst_fraction"].get<double>(), frac_sweep, 1e-9);
+  EXPECT_EQ(s["saturation"]["threshold"].get<double>(), 0.1);
+  EXPECT_EQ(j["solve"]["saturation"], s["saturation"]["verdict"]);
+  // sweep.json's verdict is over the stroke; its threshold and definition are the same.
+  const auto sw = read_json(dir / "sweep/sweep.json");
+  EXPECT_EQ(sw["saturation"]["verdict"]["threshold"], s["saturation"]["threshold"]);
+  EXPECT_EQ(sw["saturation"]["verdict"]["definition"], s["saturation"]["verdict"]["definition"]);
 }

@@ -38,7 +38,18 @@ TEST(CliRender, WritesTheImagesAndRenderJson) {
   const auto& s = j["saturation"];
   EXPECT_TRUE(s["iron"].get<bool>());
   EXPECT_NEAR(s["max_ratio"].get<double>(), s["max_B_T"].get<double>() / s["knee_T"].get<double>(), 1e-12);
-  EXPECT_EQ(s["saturated"].get<bool>(), s["max_ratio"].get<double>() > 1.0);
+  // saturated is the one verdict (T3.16, as solve.json); the nodal maximum above the knee
+  // anywhere, its meaning before issue 11.3, is above_knee_anywhere.
+  EXPECT_EQ(s["above_knee_anywhere"].get<bool>(), s["max_ratio"].get<double>() > 1.0);
+  EXPECT_EQ(s["saturated"].get<bool>(), s["verdict"]["saturated"].get<bool>());
+  EXPECT_EQ(s["saturated"].get<bool>(), s["worst_fraction"].get<double>() > s["verdict"]["threshold"].get<double>());
+  // The band mesh's coil is outlined at x: its window is the conforming coil's box at x = 20 mm.
+  const std::vector<double> cw = j["coil_window_mm"];
+  ASSERT_EQ(cw.size(), 4u);
+  EXPECT_NEAR(cw[0], 16.0, 1e-9);
+  EXPECT_NEAR(cw[1], 19.0, 1e-9);
+  EXPECT_NEAR(cw[2], 7.0 + 20.0, 1e-9);
+  EXPECT_NEAR(cw[3], 78.0 + 20.0, 1e-9);
   EXPECT_EQ(j["files"].size(), 3u);
 }
 
