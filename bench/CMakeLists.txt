@@ -21,7 +21,7 @@ vca_add_bench(bench_mesh SOURCES bench_mesh.cpp DEPS vca::mesh vca::casefile)
 #   ./build/bench/solve_study conforming|band ORDER x_mm,... scale...
 foreach(b bench_solve solve_study)
   add_executable(${b} ${b}.cpp)
-  target_link_libraries(${b} PRIVATE vca::solver vca::casefile)
+  target_link_libraries(${b} PRIVATE vca::solver vca::postproc vca::casefile)
   target_compile_definitions(${b} PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   vca_set_warnings(${b})
 endforeach()

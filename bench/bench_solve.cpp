@@ -17,6 +17,7 @@
 #include <vca/common/units.hpp>
 #include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
+#include <vca/postproc/solve_at.hpp>
 #include <vca/solver/blas_info.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
@@ -102,7 +103,8 @@ int main(int argc, char** argv) {
   // Re-solves on a fixed band mesh (what a sweep does, issue 4): the coil window moves by 0.5 mm,
   // set_sources() keeps geometry, pattern and symbolic analysis; warm start from the last A.
   {
-    mesh::Problem band = c.model.problem_at(0.0, mesh::CoilModel::Band);
+    const postproc::PositionSetup band_setup = postproc::position_setup(c.model, c.post);  // as the sweep
+    mesh::Problem band = band_setup.problem(0.0);
     band.mesh = pb.mesh;
     const mesh::TriMesh mb = mesh::generate_mesh(band);
     solver::MagnetostaticSolver sv(band, mb, opts);
@@ -112,7 +114,7 @@ int main(int argc, char** argv) {
     double t_total = 0, t_factor = 0;
     for (int k = 1; k <= n; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      sv.set_sources(c.model.problem_at(0.5e-3 * k, mesh::CoilModel::Band));
+      sv.set_sources(band_setup.problem(0.5e-3 * k));
       prev = sv.solve(&prev);
       t_total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       t_factor += sv.timings().factorization;
@@ -121,6 +123,23 @@ int main(int argc, char** argv) {
     std::printf("band mesh (sweep): %zu unknowns; %d warm-started re-solves at 0.5 mm steps: %.2f Newton "
                 "iterations and %.1f ms each (%.1f ms factorisation)\n",
                 prev.dofs, n, static_cast<double>(iterations) / n, 1e3 * t_total / n, 1e3 * t_factor / n);
+  }
+  // What `vca solve` does (postproc::solve_at): the sweep's band mesh, the zero-current field,
+  // the solve at x warm-started from it, then evaluate_row (stress tensor, L_inc, L_app, saturation).
+  {
+    mesh::Model model = c.model;
+    model.base.mesh = pb.mesh;
+    postproc::SolveAtOptions o;
+    o.solver = opts;
+    o.post = c.post;
+    o.mesh_x = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const postproc::SolveAt r = postproc::solve_at(model, x, o);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("solve_at (vca solve, band mesh): %zu unknowns, %.1f ms in all (mesh %.1f, zero-current solve %.1f); "
+                "F = %.6f N, psi = %.6f Wb, L_inc = %.4f mH, %s\n",
+                r.solution.dofs, 1e3 * t, 1e3 * r.zero.t_mesh, 1e3 * r.zero.t_solve, r.row.F_lorentz, r.row.psi,
+                r.row.L_inc / units::mH, r.row.sat.saturated ? "saturated (T3.16)" : "not saturated (T3.16)");
   }
   std::printf("peak resident memory: %.1f MB\n", peak_rss_mb());
   return 0;

@@ -2,9 +2,11 @@
 // the paper case (or VCA_CASE) with every mesh size scaled by SCALE, at the given positions.
 //   band:       run_sweep() on the fixed band mesh (the coil a window), positions as given
 //               (F_virtual from their co-energy differences: give a fine list for it)
-//   conforming: one mesh per position, the coil a region of its own; evaluate_row() on each
+//   conforming: one mesh per position, the coil a region of its own; postproc::solve_at on each
 // Prints F three ways, psi, L_inc, L_app, the saturation verdict quantities and the pointwise max.
 // Usage: ./build/bench/sweep_study band|conforming "x_mm,..." SCALE [stress_band_mm]
+// (VCA_PRINT_REGIONS=1: band mode also prints every iron region's saturation fractions per row;
+// VCA_CURRENT_SCALE=K: band mode at K times the case's current)
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -13,9 +15,7 @@
 
 #include <vca/common/units.hpp>
 #include <vca/casefile/case.hpp>
-#include <vca/mesh/mesher.hpp>
-#include <vca/postproc/evaluate.hpp>
-#include <vca/postproc/force.hpp>
+#include <vca/postproc/solve_at.hpp>
 #include <vca/postproc/sweep.hpp>
 
 using namespace vca;
@@ -70,28 +70,31 @@ int main(int argc, char** argv) {
     so.x = xs;
     so.post = po;
     so.progress = false;
+    if (const char* k = std::getenv("VCA_CURRENT_SCALE"))
+      so.currents = {std::atof(k) * postproc::position_setup(c.model, po).own_current()};
     const postproc::SweepResult r = postproc::run_sweep(c.model, so);
     for (const auto& row : r.rows) print_row(scale, r.dofs, row);
+    if (std::getenv("VCA_PRINT_REGIONS")) {
+      // Per iron region: the volume fraction of disc-averaged |B| above the knee (T3.16) and the
+      // pointwise and disc-averaged maxima, per position.
+      std::printf("# x_mm I_A region fraction_avg_above_knee fraction_above_knee B_avg_max_T B_max_T_pointwise\n");
+      for (const auto& row : r.rows)
+        for (const auto& ir : row.sat.iron)
+          std::printf("%6.2f %.4f %-14s %.5f %.5f %.4f %.4f\n", row.x / units::mm, row.I, ir.region.c_str(),
+                      ir.fraction_avg_above_knee, ir.fraction_above_knee, ir.B_avg_max_T, ir.B_max_T);
+    }
     std::printf("# wall %.2f s\n", r.timings.wall);
     return 0;
   }
-  const auto so = c.solver;
+  // postproc::solve_at with the coil a region of its own (a mesh per position).
+  postproc::SolveAtOptions o;
+  o.solver = c.solver;
+  o.post = po;
+  o.conforming = true;
   for (double x : xs) {
-    mesh::Problem pb = c.model.problem_at(x, mesh::CoilModel::Conforming);
-    solver::apply_order(so, pb);
-    const mesh::TriMesh m = mesh::generate_mesh(pb);
-    solver::MagnetostaticSolver sv(pb, m, so);
-    const solver::Solution s = sv.solve();
-    const postproc::SaturationAnalyzer sat(sv, po);
-    mesh::Problem pb0 = pb;
-    pb0.coils[0].current = 0;
-    solver::MagnetostaticSolver sv0(pb0, m, so);
-    const solver::Solution s0 = sv0.solve();
-    postproc::SweepRow row = postproc::evaluate_row(sv, s, s0.A, 0, c.model.cvca ? c.model.cvca->coil_sign : 1.0, sat,
-                                                    postproc::free_air_elements(sv, 0), po);
-    row.x = x;
-    row.F_virtual = 0;
-    print_row(scale, sv.dofs(), row);
+    postproc::SolveAt r = postproc::solve_at(c.model, x, o);
+    r.row.F_virtual = 0;
+    print_row(scale, r.solution.dofs, r.row);
   }
   return 0;
 }
