@@ -107,4 +107,10 @@ Problem Model::problem_at(double x, CoilModel model) const {
   return p;
 }
 
+void Model::check_position(double x, const std::string& key) const {
+  if (cvca) check_in_stroke(x, cvca->s, source, key);
+  else if (!std::isfinite(x))
+    throw InputError(source, key, 0, fmt::format("coil position {} is not a finite number of mm", x / units::mm));
+}
+
 }  // namespace vca::mesh
