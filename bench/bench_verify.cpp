@@ -32,18 +32,11 @@ int main(int argc, char** argv) {
   }
   const auto rows = design::read_pareto_csv(file);
   const auto cands = design::pareto_candidates(s, rows, "spread:" + std::to_string(K));
-  design::VerifyOptions o;
+  design::VerifyOptions o = casefile::verify_options(c);
   o.positions = P;
   o.threads = T;
   o.progress = false;
   o.keep_sweeps = true;
-  o.solver = c.solver;
-  o.post = c.post;
-  o.materials = c.model.base.materials;
-  o.mesh_controls = c.mesh_spec.controls;
-  o.boundary = c.mesh_spec.boundary;
-  o.F_required = s.spec.F;
-  o.P_max = s.spec.P_max;
   const auto t0 = std::chrono::steady_clock::now();
   const auto vs = design::verify_candidates(s, cands, o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

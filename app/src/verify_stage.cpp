@@ -15,8 +15,8 @@
 
 namespace vca::app {
 
-design::VerifyOptions verify_options(const casefile::Case& c, const design::DesignSettings& s, const VerifyRequest& rq) {
-  design::VerifyOptions o;
+design::VerifyOptions verify_options(const casefile::Case& c, const VerifyRequest& rq) {
+  design::VerifyOptions o = casefile::verify_options(c);
   if (rq.positions < 2 || rq.positions > 2000)
     throw InputError("", "--positions", 0, fmt::format("{} screening positions: give 2..2000", rq.positions));
   for (double I : rq.currents)
@@ -25,21 +25,13 @@ design::VerifyOptions verify_options(const casefile::Case& c, const design::Desi
   o.currents = rq.currents;
   o.threads = rq.threads;
   o.keep_sweeps = rq.keep;
-  o.solver = c.solver;
-  o.post = c.post;
-  o.materials = c.model.base.materials;
-  o.mesh_controls = c.mesh_spec.controls;
-  o.boundary = c.mesh_spec.boundary;
-  o.source = c.file.string();
-  o.F_required = s.spec.F;
-  o.P_max = s.spec.P_max;
   return o;
 }
 
 VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, OutputDir& out, const std::string& prefix) {
   const auto t0 = std::chrono::steady_clock::now();
   const design::DesignSettings s = casefile::design_settings(c);
-  const design::VerifyOptions o = verify_options(c, s, rq);
+  const design::VerifyOptions o = verify_options(c, rq);
   VerifyRun run;
   std::vector<design::ParetoCsvRow> front;
   if (!rq.pareto.empty()) {

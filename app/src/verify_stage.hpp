@@ -29,9 +29,9 @@ struct VerifyRun {
   double wall_s = 0;
 };
 
-/// The verify options of a case: [solver], [postproc], its materials, [mesh], [boundary], the
-/// requirement F_N and P_max_W of [design].
-design::VerifyOptions verify_options(const casefile::Case& c, const design::DesignSettings& s, const VerifyRequest& rq);
+/// The verify options of a case (casefile::verify_options) with the request's positions,
+/// currents, threads and keep; InputError for bad values.
+design::VerifyOptions verify_options(const casefile::Case& c, const VerifyRequest& rq);
 
 /// Run the verification and stage its outputs under @p prefix (the caller commits).
 VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, OutputDir& out, const std::string& prefix);

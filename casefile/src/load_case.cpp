@@ -56,6 +56,20 @@ dynamics::DynamicsParams read_dynamics_file(const std::filesystem::path& file) {
   return p;
 }
 
+design::VerifyOptions verify_options(const Case& c) {
+  const design::DesignSettings s = design_settings(c);
+  design::VerifyOptions o;
+  o.solver = c.solver;
+  o.post = c.post;
+  o.materials = c.model.base.materials;
+  o.mesh_controls = c.mesh_spec.controls;
+  o.boundary = c.mesh_spec.boundary;
+  o.source = c.file.string();
+  o.F_required = s.spec.F;
+  o.P_max = s.spec.P_max;
+  return o;
+}
+
 postproc::SweepOptions sweep_options(const Case& c) {
   postproc::SweepOptions o;
   o.x = c.sweep.x;

@@ -22,18 +22,12 @@ const casefile::Case& paper() {
 }
 
 VerifyOptions options(unsigned threads = 1) {
-  const auto& c = paper();
-  VerifyOptions o;
+  VerifyOptions o = casefile::verify_options(paper());
   o.positions = 6;  // 0, 13, ..., 65 mm: enough to see each failure, cheap
   o.threads = threads;
   o.progress = false;
-  o.solver = c.solver;
-  o.post = c.post;
-  o.materials = c.model.base.materials;
-  o.mesh_controls = c.mesh_spec.controls;
-  o.boundary = c.mesh_spec.boundary;
-  o.F_required = 15;
-  o.P_max = 40;
+  EXPECT_EQ(o.F_required, 15.0);  // [design] F_N, P_max_W of the paper case
+  EXPECT_EQ(o.P_max, 40.0);
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <vca/design/settings.hpp>
+#include <vca/design/verify.hpp>
 #include <vca/dynamics/params.hpp>
 #include <vca/mesh/model.hpp>
 #include <vca/postproc/postproc_options.hpp>
@@ -72,6 +73,10 @@ dynamics::DynamicsParams read_dynamics_file(const std::filesystem::path& file);
 
 /// Sweep options from the case: its positions, currents, [solver] and [postproc].
 postproc::SweepOptions sweep_options(const Case& c);
+
+/// Verification options from the case: [solver], [postproc], its materials, [mesh] and
+/// [boundary] as written, the requirement F_N and P_max_W of design_settings(c).
+design::VerifyOptions verify_options(const Case& c);
 
 /// The built-in material library (cases/materials/library.toml, compiled in).
 std::map<std::string, mesh::MaterialSpec> material_library();
