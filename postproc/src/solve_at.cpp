@@ -28,14 +28,6 @@ bool any_region_moves(const mesh::Model& m) {
   return false;
 }
 
-/// A row whose every value is NaN (failed solve, or quantities a single solve cannot give).
-void set_nan(SweepRow& r) {
-  for (double* v : {&r.F_lorentz, &r.F_stress, &r.F_stress_raw, &r.F_virtual, &r.K, &r.psi, &r.psi_magnet, &r.L_inc,
-                    &r.L_app, &r.kB, &r.kB_exact, &r.coenergy, &r.energy})
-    *v = nan;
-  r.sat.B_max_iron_T = r.sat.B_avg_max_iron_T = r.sat.sat_fraction = r.sat.Bm_min_T = r.sat.Hm_min_A_per_m = nan;
-  r.sat.sat_region_fraction = nan;
-}
 }  // namespace
 
 std::size_t driven_coil(const mesh::Model& c, const PostprocOptions& po) {
@@ -89,14 +81,15 @@ ZeroCurrentField zero_current_field(const PositionSetup& s, double x_mesh, const
   t0 = Clock::now();
   try {
     z.solution = z.solver->solve();
-    z.status = z.solution.converged ? 0 : 1;
+    z.status = solve_status(z.solution);
   } catch (const InputError&) {
     throw;
   } catch (const SolverError& e) {
     if (so.newton.error_on_nonconvergence) throw;
     z.solution.converged = false;
+    z.solution.breakdown = true;
     z.solution.reason = e.what();
-    z.status = 2;
+    z.status = solve_status(z.solution);
   }
   z.t_solve = since(t0);
   t0 = Clock::now();
@@ -126,10 +119,7 @@ SolveAt solve_at(const mesh::Model& model, double x, const SolveAtOptions& optio
   solver::SolverOptions so = options.solver;
   if (!options.throw_on_failure) so.newton.error_on_nonconvergence = false;
   const auto failed = [&](int status, const std::string& reason) {
-    set_nan(r.row);
-    r.row.x = x;
-    r.row.status = status;
-    r.row.reason = reason;
+    r.row = failed_row(x, r.row.I, status, reason);
     log::warn("solve at x = {:.6g} mm: {}", x / units::mm, reason.substr(0, reason.find('\n')));
   };
   const auto solve = [&](solver::MagnetostaticSolver& sv, const solver::Solution* start, solver::Solution& out) -> int {
@@ -140,10 +130,10 @@ SolveAt solve_at(const mesh::Model& model, double x, const SolveAtOptions& optio
     } catch (const SolverError& e) {
       if (options.throw_on_failure) throw;
       out.converged = false;
+      out.breakdown = true;
       out.reason = e.what();
-      return 2;
     }
-    return out.converged ? 0 : 1;
+    return solve_status(out);
   };
 
   // The fixed mesh and the zero-current field (run_sweep's first stage). A failure of the
@@ -162,8 +152,7 @@ SolveAt solve_at(const mesh::Model& model, double x, const SolveAtOptions& optio
     // Nothing driven: the zero-current field is the field.
     r.problem = r.zero.problem;
     r.solution = r.zero.solution;
-    set_nan(r.row);
-    r.row.x = x;
+    r.row = failed_row(x, 0.0, 0, "");  // only energies and saturation apply without a coil
     r.row.newton_iterations = r.solution.newton_iterations;
     r.row.energy = r.solution.energy_J;
     r.row.coenergy = r.solution.coenergy_J;

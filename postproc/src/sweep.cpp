@@ -75,20 +75,6 @@ class WorkerPool {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-SweepRow failed_row(double x, double I, int status, const std::string& reason) {
-  SweepRow r;
-  r.x = x;
-  r.I = I;
-  r.status = status;
-  r.reason = reason;
-  for (double* v : {&r.F_lorentz, &r.F_stress, &r.F_stress_raw, &r.F_virtual, &r.K, &r.psi, &r.L_inc, &r.L_app,
-                    &r.coenergy, &r.energy})
-    *v = nan;
-  r.sat.B_max_iron_T = r.sat.B_avg_max_iron_T = r.sat.sat_fraction = r.sat.Bm_min_T = r.sat.Hm_min_A_per_m = nan;
-  r.sat.sat_region_fraction = nan;
-  return r;
-}
-
 std::string where(double x, double I) { return fmt::format("sweep at x = {:.6g} mm, I = {:.6g} A", x / units::mm, I); }
 
 }  // namespace
@@ -126,6 +112,20 @@ SweepRow evaluate_row(solver::MagnetostaticSolver& sv, const solver::Solution& s
   if (timings) timings->saturation += since(t0);
   row.K = row.I != 0 ? row.F_lorentz / row.I : std::numeric_limits<double>::quiet_NaN();
   return row;
+}
+
+SweepRow failed_row(double x, double I, int status, const std::string& reason) {
+  SweepRow r;
+  r.x = x;
+  r.I = I;
+  r.status = status;
+  r.reason = reason;
+  for (double* v : {&r.F_lorentz, &r.F_stress, &r.F_stress_raw, &r.F_virtual, &r.K, &r.psi, &r.psi_magnet, &r.L_inc,
+                    &r.L_app, &r.kB, &r.kB_exact, &r.coenergy, &r.energy})
+    *v = nan;
+  r.sat.B_max_iron_T = r.sat.B_avg_max_iron_T = r.sat.sat_fraction = r.sat.Bm_min_T = r.sat.Hm_min_A_per_m = nan;
+  r.sat.sat_region_fraction = nan;
+  return r;
 }
 
 // (T3.15) Fixed mesh, fixed blocks of positions, warm starts within a block, every block started
@@ -255,15 +255,14 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
           throw;
         } catch (const SolverError& e) {
           s.converged = false;
+          s.breakdown = true;
           s.reason = e.what();
-          row.status = 2;
         }
       }
       if (!s.converged) {
         // A failed position: marked, never used as a warm start; the block goes on from the last
         // good solution.
-        const SweepRow keep = row;
-        row = failed_row(x, I, keep.status ? keep.status : 1, s.reason);
+        row = failed_row(x, I, solve_status(s), s.reason);
         row.newton_iterations = static_cast<int>(s.history.size());
         row.psi_magnet = psi_m[i];  // from the zero-current field, valid
         row.kB_exact = kB_exact[i];

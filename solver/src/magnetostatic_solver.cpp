@@ -241,6 +241,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
                                         "count beyond the range of double precision", scale);
     if (strict) throw SolverError("magnetostatic solve: " + why);
     sol.converged = false;
+    sol.breakdown = true;
     sol.reason = why;
     sol.A = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.mesh.nodes.size()));
     return sol;
@@ -257,6 +258,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
     return sol;
   }
   NewtonResult res;
+  bool breakdown = false;
   try {
     res = newton_solve(sys, x, scale, m.options.newton);
   } catch (const InputError&) {
@@ -266,6 +268,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
     // Not factorisable (T2.23): report, with the last iterate.
     res.converged = false;
     res.reason = e.what();
+    breakdown = true;
   }
   log::debug("newton ({} unknowns, {}):\n{}", n, res.converged ? "converged" : "NOT converged",
              format_history(res.history));
@@ -274,6 +277,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
                                        format_history(res.history)),
                            res.history);
   sol.converged = res.converged;
+  sol.breakdown = breakdown;
   if (!res.converged) sol.reason = res.reason;
   m.expand(x, sol.A);
   sol.history = res.history;

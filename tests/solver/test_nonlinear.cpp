@@ -240,3 +240,19 @@ TEST(Nonlinear, CoenergyDerivativeIsTheLorentzForce) {
   std::printf("F_z Lorentz %.6f N, dW'/dx %.6f N\n", F, F_vw);
   EXPECT_NEAR(F_vw, F, 1e-4 * std::abs(F));
 }
+
+TEST(Nonlinear, StatusInsteadOfAbortForANonFiniteLoad) {
+  // Issue 13: N I = 1e305 A overflows the load vector. Strict mode throws SolverError; with
+  // error_on_nonconvergence = false the solve reports a breakdown (not a Newton failure) and a
+  // sweep would mark the row status 2.
+  mesh::Problem pb = paper_case().model.problem_at(0);
+  pb.coils[0].current = 1e305;
+  const mesh::TriMesh m = mesh::generate_mesh(pb);
+  solver::SolverOptions o;
+  EXPECT_THROW(solver::solve(pb, m, o), SolverError);
+  o.newton.error_on_nonconvergence = false;
+  const solver::Solution s = solver::solve(pb, m, o);
+  EXPECT_FALSE(s.converged);
+  EXPECT_TRUE(s.breakdown);
+  EXPECT_NE(s.reason.find("not finite"), std::string::npos) << s.reason;
+}

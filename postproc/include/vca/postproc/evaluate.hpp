@@ -3,6 +3,7 @@
 // derivatives over the sweep: F_virtual, k_B). Used by run_sweep() for each position and by
 // tests and studies on single solves (conforming meshes).
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <vca/postproc/postproc_options.hpp>
@@ -27,5 +28,13 @@ struct RowTimings {
 SweepRow evaluate_row(solver::MagnetostaticSolver& sv, const solver::Solution& s, const Eigen::VectorXd& A_zero,
                       std::size_t coil, double sign, const SaturationAnalyzer& sat, const std::vector<char>& free_air,
                       const PostprocOptions& po, RowTimings* timings = nullptr);
+
+/// SweepRow::status of a solve: 0 converged, 1 Newton did not converge, 2 the solver broke down
+/// (Solution::breakdown).
+inline int solve_status(const solver::Solution& s) { return s.converged ? 0 : (s.breakdown ? 2 : 1); }
+
+/// The row of a position that could not be solved: x, I, status and reason set, every computed
+/// value NaN (run_sweep and solve_at).
+SweepRow failed_row(double x, double I, int status, const std::string& reason);
 
 }  // namespace vca::postproc

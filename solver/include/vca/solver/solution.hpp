@@ -22,6 +22,9 @@ struct Solution {
   /// convergence, a Jacobian that is not positive definite, a non-finite load); A is then the
   /// last iterate and must not be used as an answer.
   bool converged = true;
+  /// Not converged because the solver broke down (a Jacobian that is not positive definite, a
+  /// non-finite load), not because Newton ran out of iterations.
+  bool breakdown = false;
   std::string reason;
   std::vector<NewtonStep> history;  ///< one entry per Newton iteration
   int newton_iterations = 0;
