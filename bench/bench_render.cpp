@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
     else if (a == "--repeat") repeat = static_cast<int>(args.integer(next(), 1));
     else args.fail("unknown argument '{}'", a);
   }
-  if (std::getenv("VCA_RENDER_DEBUG")) vca::log::set_level(vca::log::Level::Debug);
-  using vca::units::mm;
+  if (std::getenv("VCA_RENDER_DEBUG")) vca::common::log::set_level(vca::common::log::Level::Debug);
+  using vca::common::units::mm;
   auto t0 = Clock::now();
   vca::demo::DemoCase d;
   if (h_mm > 0) {

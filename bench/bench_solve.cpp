@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   const bench::Args args(argc, argv, "bench_solve [repeats] [x_mm] [auto|simplicial|supernodal] [mesh_scale]");
   args.at_most(4);
   const int repeats = args.has(1) ? static_cast<int>(args.integer(1, 1)) : 10;
-  const double x = (args.has(2) ? args.number(2) : 0.0) * units::mm;
+  const double x = (args.has(2) ? args.number(2) : 0.0) * common::units::mm;
   std::string factorization = args.has(3) ? args.str(3) : "auto";
   if (factorization != "auto" && factorization != "simplicial" && factorization != "supernodal")
     args.fail("factorisation '{}' is not auto, simplicial or supernodal", factorization);
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     linsolver = sv.linear_solver_description();
   }
   const auto& coil = pb.coils[0];
-  std::printf("paper case, x = %.2f mm, P%d: %zu triangles, %zu nodes, %zu unknowns (mesh %.3f s)\n", x / units::mm,
+  std::printf("paper case, x = %.2f mm, P%d: %zu triangles, %zu nodes, %zu unknowns (mesh %.3f s)\n", x / common::units::mm,
               m.order, m.num_triangles(), m.nodes.size(), sol.dofs, ms.seconds);
   std::printf("linear solver: %s; BLAS: %s\n", linsolver.c_str(), solver::blas_description().c_str());
   std::printf("Newton: %d iterations, %d factorisations, %d residual evaluations, final residual %.2e\n",
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     std::printf("solve_at (vca solve, band mesh): %zu unknowns, %.1f ms in all (mesh %.1f, zero-current solve %.1f); "
                 "F = %.6f N, psi = %.6f Wb, L_inc = %.4f mH, %s\n",
                 r.solution.dofs, 1e3 * t, 1e3 * r.zero.t_mesh, 1e3 * r.zero.t_solve, r.row.F_lorentz, r.row.psi,
-                r.row.L_inc / units::mH, r.row.sat.saturated ? "saturated (T3.16)" : "not saturated (T3.16)");
+                r.row.L_inc / common::units::mH, r.row.sat.saturated ? "saturated (T3.16)" : "not saturated (T3.16)");
   }
   std::printf("peak resident memory: %.1f MB\n", peak_rss_mb());
   return 0;

@@ -15,7 +15,7 @@
 
 namespace vca::demo {
 
-using constants::mu0;
+using common::constants::mu0;
 constexpr double pi = std::numbers::pi;
 
 double cel(double kc, double p, double c, double s) {
@@ -188,7 +188,7 @@ void sample_field(const std::vector<SheetSolenoid>& sources, const mesh::TriMesh
   const std::size_t n = mesh.nodes.size();
   psi.assign(n, 0.0);
   B.assign(n, 0.0);
-  vca::parallel_for(n, [&](std::size_t i) {
+  vca::common::parallel_for(n, [&](std::size_t i) {
     const double r = mesh.nodes[i].x(), z = mesh.nodes[i].y();
     double ps = 0;
     Eigen::Vector2d b = Eigen::Vector2d::Zero();

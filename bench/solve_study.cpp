@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   {
     std::stringstream ss(args.str(3));
     std::string item;
-    while (std::getline(ss, item, ',')) xs.push_back(args.number(item) * units::mm);
+    while (std::getline(ss, item, ',')) xs.push_back(args.number(item) * common::units::mm);
   }
   std::vector<double> scales;
   for (int i = 4; i < argc; ++i) {
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     for (double x : xs) {
       const postproc::SolveAt r = postproc::solve_at(model, x, o);
       const solver::Solution& sol = r.solution;
-      std::printf("%6.4f %6.2f %8zu %8zu %3d %.8e %.8e %.8e %.8e %.4f %.3f\n", s, x / units::mm, r.mesh().num_triangles(),
+      std::printf("%6.4f %6.2f %8zu %8zu %3d %.8e %.8e %.8e %.8e %.4f %.3f\n", s, x / common::units::mm, r.mesh().num_triangles(),
                   sol.dofs, sol.newton_iterations, r.row.F_lorentz, r.row.psi / r.setup.sign, sol.energy_J, sol.coenergy_J,
                   sol.B_max_iron_T, r.solve_seconds);
       std::fflush(stdout);

@@ -30,9 +30,9 @@ void scale_mesh(mesh::MeshControls& mc, double s) {
   for (auto& f : mc.refine) f.size *= s;
 }
 void print_row(double scale, std::size_t dofs, const postproc::SweepRow& r) {
-  std::printf("%6.3f %6.2f %7zu %2d %.6e %.6e %.6e %.6e %.7e %.6e %.6e %.5f %.4f %.4f %.4f\n", scale, r.x / units::mm, dofs,
-              r.newton_iterations, r.F_lorentz, r.F_stress_raw, r.F_stress, r.F_virtual, r.psi, r.L_inc / units::mH,
-              r.L_app / units::mH, r.sat.sat_fraction, r.sat.B_avg_max_iron_T, r.sat.B_max_iron_T, r.sat.Bm_min_T);
+  std::printf("%6.3f %6.2f %7zu %2d %.6e %.6e %.6e %.6e %.7e %.6e %.6e %.5f %.4f %.4f %.4f\n", scale, r.x / common::units::mm, dofs,
+              r.newton_iterations, r.F_lorentz, r.F_stress_raw, r.F_stress, r.F_virtual, r.psi, r.L_inc / common::units::mH,
+              r.L_app / common::units::mH, r.sat.sat_fraction, r.sat.B_avg_max_iron_T, r.sat.B_max_iron_T, r.sat.Bm_min_T);
   std::fflush(stdout);
 }
 }  // namespace
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   {
     std::stringstream ss(args.str(2));
     std::string item;
-    while (std::getline(ss, item, ',')) xs.push_back(args.number(item) * units::mm);
+    while (std::getline(ss, item, ',')) xs.push_back(args.number(item) * common::units::mm);
   }
   const double scale = args.number(3);
   if (!(scale > 0)) args.fail("scale must be positive");
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   if (const char* cr = std::getenv("VCA_CORNER_REFINE"); cr && c.model.cvca) {
     // Experiment: refinement boxes (half-width 4 x size) at the CVCA's iron and magnet corners.
     const auto& p = *c.model.cvca;
-    const double h = std::atof(cr) * units::mm, w = 4 * h;
+    const double h = std::atof(cr) * common::units::mm, w = 4 * h;
     const double zm0 = p.x1 + p.x3, zm1 = zm0 + p.l_m;
     for (const auto& [r, z] : std::vector<std::pair<double, double>>{
              {p.r, p.x1}, {p.r + p.g, p.x1}, {p.r_m, zm0}, {p.r_m, zm1}, {p.r, p.L_A()}})
@@ -64,10 +64,10 @@ int main(int argc, char** argv) {
   }
   scale_mesh(c.model.base.mesh, scale);
   postproc::PostprocOptions po = c.post;
-  if (args.has(4)) po.stress_band = args.number(4) * units::mm;
+  if (args.has(4)) po.stress_band = args.number(4) * common::units::mm;
   std::printf("# %s, scale %.3f, stress band %.2f mm\n# scale x_mm dofs newton F_lorentz_N F_stress_raw_N F_stress_N F_virtual_N "
               "psi_Wb L_inc_mH L_app_mH sat_fraction B_avg_max_T B_max_T Bm_min_T\n",
-              band ? "band" : "conforming", scale, po.stress_band / units::mm);
+              band ? "band" : "conforming", scale, po.stress_band / common::units::mm);
   if (band) {
     postproc::SweepOptions so = casefile::sweep_options(c);
     so.x = xs;
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
       std::printf("# x_mm I_A region fraction_avg_above_knee fraction_above_knee B_avg_max_T B_max_T_pointwise\n");
       for (const auto& row : r.rows)
         for (const auto& ir : row.sat.iron)
-          std::printf("%6.2f %.4f %-14s %.5f %.5f %.4f %.4f\n", row.x / units::mm, row.I, ir.region.c_str(),
+          std::printf("%6.2f %.4f %-14s %.5f %.5f %.4f %.4f\n", row.x / common::units::mm, row.I, ir.region.c_str(),
                       ir.fraction_avg_above_knee, ir.fraction_above_knee, ir.B_avg_max_T, ir.B_max_T);
     }
     std::printf("# wall %.2f s\n", r.timings.wall);

@@ -29,10 +29,10 @@ struct IdentifyOptions {
 
 int run_identify(const IdentifyOptions& o) {
   namespace dyn = vca::dynamics;
-  if (!std::filesystem::exists(o.data)) throw InputError(o.data, "", 0, "data file not found");
-  if (o.mass_g < 0) throw InputError("", "--mass-g", 0, "must be positive");
+  if (!std::filesystem::exists(o.data)) throw common::InputError(o.data, "", 0, "data file not found");
+  if (o.mass_g < 0) throw common::InputError("", "--mass-g", 0, "must be positive");
   const dyn::IdentData d = dyn::read_ident_data(o.data);
-  OutputDir out(o.out);
+  common::OutputDir out(o.out);
   const dyn::IdentResult r = dyn::identify_second_order(d);
   nlohmann::json j;
   j["model"] = "G(s) = K / (s^2 + a1 s + a0), x in mm, V in volts (paper eq. 17)";
@@ -58,10 +58,10 @@ int run_identify(const IdentifyOptions& o) {
     j["K_f_N_per_A"] = r.K * 1e-3 * m / o.gain_A_per_V;  // K [mm/(V s^2)] = 1e3 gain K_f / m
   }
   out.write_text("identify.json", j.dump(2) + "\n");
-  CsvTable csv;
+  common::CsvTable csv;
   csv.columns = {"t_s", "V_cmd_V", "x_mm", "x_fit_mm"};
   for (std::size_t k = 0; k < d.t.size(); ++k) csv.rows.push_back({d.t[k], d.V[k], d.x[k], r.x_fit[k]});
-  out.write("fit.csv", [&](std::ostream& s) { write_csv(s, csv); });
+  out.write("fit.csv", [&](std::ostream& s) { common::write_csv(s, csv); });
   plot::Panel fit{fmt::format("Identified G(s) = {:.1f} / (s^2 + {:.3f} s + {:.3f})", r.K, r.a1, r.a0),
                   "time [s]", "position x [mm]", {}};
   fit.x_margin = 0;
@@ -70,9 +70,9 @@ int run_identify(const IdentifyOptions& o) {
   const raster::Image img = plot::render(plot::Figure{{std::move(fit)}}).image;
   out.write("fit.png", [&](std::ostream& s) { raster::write_png(img, s); });
   out.commit();
-  log::info("identify: K = {:.2f} mm/(V s^2), a1 = {:.4f} 1/s, a0 = {:.4f} 1/s^2 (fit {:.2f} %) -> {}",
+  common::log::info("identify: K = {:.2f} mm/(V s^2), a1 = {:.4f} 1/s, a0 = {:.4f} 1/s^2 (fit {:.2f} %) -> {}",
             r.K, r.a1, r.a0, r.fit_percent, o.out);
-  return exit_ok;
+  return common::exit_ok;
 }
 }  // namespace
 

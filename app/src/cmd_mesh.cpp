@@ -30,12 +30,12 @@ void register_mesh(CLI::App& app, Action& action) {
   cmd->callback([o, &action] {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
-      const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
+      const double x = o->x_mm ? *o->x_mm * common::units::mm : c.default_x();
       if (o->x_mm) c.model.check_position(x, "--x");  // as the case's x_mm: finite, in the stroke
       const mesh::Problem pb = c.model.problem_at(x);
       mesh::MeshStats stats;
       const mesh::TriMesh m = mesh::generate_mesh(pb, &stats);
-      OutputDir out(o->out);
+      common::OutputDir out(o->out);
       out.write("mesh.vtu", [&](std::ostream& s) { mesh::write_vtu(s, m); });
       nlohmann::ordered_json j = mesh_report(c, pb, m, stats, x);
       out.write_text("mesh.json", j.dump(2) + "\n");

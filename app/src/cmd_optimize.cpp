@@ -33,8 +33,8 @@ void register_optimize(CLI::App& app, Action& action) {
       const casefile::Case c = casefile::load_case(o->case_file);
       design::DesignSettings s = casefile::design_settings(c);
       if (o->seed) s.nsga.seed = static_cast<std::uint64_t>(*o->seed);
-      OutputDir out(o->out);  // created before the run: nothing is written unless it succeeds
-      Progress bar("optimize", s.nsga.max_generations);
+      common::OutputDir out(o->out);  // created before the run: nothing is written unless it succeeds
+      common::Progress bar("optimize", s.nsga.max_generations);
       const auto res = design::run_optimize(s, [&](std::size_t, double) {
         bar.tick();
         return true;
@@ -48,13 +48,13 @@ void register_optimize(CLI::App& app, Action& action) {
                  res.nsga.evaluations, res.wall_s, res.nsga.converged ? "converged" : "not converged",
                  res.nsga.stop_reason);
       fmt::print("  front: {} designs, hypervolume {:.6g} mm^3 = {:.2f} % of the exact front's\n", res.front.size(),
-                 res.nsga.hv_history.back() / units::mm3, 100.0 * res.nsga.hv_history.back() / res.hv_analytic);
+                 res.nsga.hv_history.back() / common::units::mm3, 100.0 * res.nsga.hv_history.back() / res.hv_analytic);
       fmt::print("  selected: r = {:.2f}, g = {:.2f}, r_m = {:.2f} mm (B_g {:.3f} T, J {:.2f} A/mm^2, P {:.1f} W)\n",
-                 d.r / units::mm, d.g / units::mm, d.r_m / units::mm, d.var.B_g, d.var.J / units::A_per_mm2, d.P);
+                 d.r / common::units::mm, d.g / common::units::mm, d.r_m / common::units::mm, d.var.B_g, d.var.J / common::units::A_per_mm2, d.P);
       fmt::print("  rounded:  r = {:.0f}, g = {:.0f}, r_m = {:.0f}, l_m = {:.0f}, l = {:.0f} mm, J = {:.1f} A/mm^2 "
                  "-> F = {:.2f} N, P = {:.1f} W (forward circuit)\n",
-                 g.r / units::mm, g.g / units::mm, g.r_m / units::mm, g.l_m / units::mm, g.l / units::mm,
-                 g.J / units::A_per_mm2, res.rounded.at_required_J.F, res.rounded.at_required_J.P);
+                 g.r / common::units::mm, g.g / common::units::mm, g.r_m / common::units::mm, g.l_m / common::units::mm, g.l / common::units::mm,
+                 g.J / common::units::A_per_mm2, res.rounded.at_required_J.F, res.rounded.at_required_J.P);
       fmt::print("  -> {}\n", o->out);
       return 0;
     };

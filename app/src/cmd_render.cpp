@@ -39,15 +39,15 @@ void register_render(CLI::App& app, Action& action) {
       if (o->size) std::tie(settings.options.width, settings.options.height) = parse_size(*o->size, "--size");
       if (o->window) settings.options.window = parse_window_mm(*o->window, "--window");
       if (o->no_mirror) settings.mirror_image = false;
-      const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
+      const double x = o->x_mm ? *o->x_mm * common::units::mm : c.default_x();
       if (o->x_mm) c.model.check_position(x, "--x");  // as the case's x_mm: finite, in the stroke
       const SolveRun run = run_solve(c, x);
-      OutputDir out(o->out);
+      common::OutputDir out(o->out);
       const auto j = write_render_outputs(out, "", c, run, settings);
       out.commit();
       fmt::print("render: x = {:.1f} mm, |B| up to {:.3f} T in view, {} flux lines ({:.3g} Wb apart), "
                  "iron max {:.3f} T = {:.2f} x knee{} -> {}\n",
-                 x / units::mm, j["B_max_in_view_T"].get<double>(), j["flux_lines"].get<std::size_t>(),
+                 x / common::units::mm, j["B_max_in_view_T"].get<double>(), j["flux_lines"].get<std::size_t>(),
                  j["flux_per_line_Wb"].get<double>(), j["saturation"]["max_B_T"].get<double>(),
                  j["saturation"]["max_ratio"].get<double>(), j["saturation"]["saturated"].get<bool>() ? " (SATURATED)" : "",
                  o->out);

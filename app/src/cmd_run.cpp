@@ -52,7 +52,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 int run_main_job(const std::string& case_file, const std::string& out_dir) {
   const auto t_all = std::chrono::steady_clock::now();
   const casefile::Case c = casefile::load_case(case_file);
-  OutputDir out(out_dir);
+  common::OutputDir out(out_dir);
   nlohmann::ordered_json summary;
   summary["case"] = c.model.name;
   summary["case_file"] = case_file;
@@ -81,10 +81,10 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   write_solve_outputs(out, "solve/", c, run);
   const auto& s = run.solution;
   fmt::print("[solve]    x = {:.1f} mm: {} unknowns, {} Newton iterations, F = {:.4f} N, W' = {:.4g} J, {}\n",
-             x / units::mm, s.dofs, s.newton_iterations, run.at.row.F_lorentz, s.coenergy_J,
+             x / common::units::mm, s.dofs, s.newton_iterations, run.at.row.F_lorentz, s.coenergy_J,
              saturation_verdict_text(run.at.row.sat));
   const auto solve_json = solve_report(c, run);
-  summary["solve"] = {{"x_mm", x / units::mm},
+  summary["solve"] = {{"x_mm", x / common::units::mm},
                       {"dofs", s.dofs},
                       {"newton_iterations", s.newton_iterations},
                       {"energy_J", s.energy_J},
@@ -115,15 +115,15 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
     }
     fmt::print("[sweep]    {} positions x {} currents: K {:.3f}..{:.3f} N/A, L_inc {:.3f}..{:.3f} mH, "
                "magnet demagnetisation check {}\n",
-               sweep.x.size(), sweep.currents.size(), Kmin, Kmax, Lmin / units::mH, Lmax / units::mH,
+               sweep.x.size(), sweep.currents.size(), Kmin, Kmax, Lmin / common::units::mH, Lmax / common::units::mH,
                sweep_json["summary"].value("demag_ok", true) ? "passed" : "FAILED");
     summary["sweep"] = {{"positions", sweep.x.size()},
                         {"currents", sweep.currents.size()},
                         {"dofs", sweep.dofs},
                         {"K_min_N_per_A", Kmin},
                         {"K_max_N_per_A", Kmax},
-                        {"L_inc_min_mH", Lmin / units::mH},
-                        {"L_inc_max_mH", Lmax / units::mH},
+                        {"L_inc_min_mH", Lmin / common::units::mH},
+                        {"L_inc_max_mH", Lmax / common::units::mH},
                         {"summary", sweep_json["summary"]},
                         {"wall_s", seconds_since(t0)}};
   }
@@ -147,7 +147,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   if (design_settings) {
     t0 = std::chrono::steady_clock::now();
     const design::DesignSettings& ds = *design_settings;
-    Progress bar("optimize", ds.nsga.max_generations);
+    common::Progress bar("optimize", ds.nsga.max_generations);
     const auto res = design::run_optimize(ds, [&](std::size_t, double) {
       bar.tick();
       return true;
@@ -157,8 +157,8 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
     const auto& g = res.rounded.geo;
     fmt::print("[optimize] {} generations, {} designs on the front; selected (rounded) r = {:.0f}, g = {:.0f}, "
                "r_m = {:.0f}, l_m = {:.0f}, l = {:.0f} mm, J = {:.1f} A/mm^2\n",
-               res.nsga.generations, res.front.size(), g.r / units::mm, g.g / units::mm, g.r_m / units::mm,
-               g.l_m / units::mm, g.l / units::mm, g.J / units::A_per_mm2);
+               res.nsga.generations, res.front.size(), g.r / common::units::mm, g.g / common::units::mm, g.r_m / common::units::mm,
+               g.l_m / common::units::mm, g.l / common::units::mm, g.J / common::units::A_per_mm2);
     summary["optimize"] = {{"generations", res.nsga.generations},
                            {"evaluations", res.nsga.evaluations},
                            {"front_size", res.front.size()},

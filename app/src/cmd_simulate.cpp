@@ -34,31 +34,31 @@ int run_simulate(const SimulateOptions& o) {
   const dyn::DynamicsParams p = casefile::read_dynamics_file(o.case_file);
   std::filesystem::path table_file = o.tables.empty() ? p.tables_csv : std::filesystem::path(o.tables);
   if (table_file.empty())
-    throw InputError(o.case_file, "dynamics.tables_csv", 0,
+    throw common::InputError(o.case_file, "dynamics.tables_csv", 0,
                      "no K(x)/L(x) table: pass --tables FILE (the table.csv that `vca sweep` "
                      "writes) or set tables_csv in [dynamics]");
   if (!std::filesystem::exists(table_file))
-    throw InputError(table_file.string(), "", 0, "table file not found");
+    throw common::InputError(table_file.string(), "", 0, "table file not found");
   const dyn::ActuatorTables tables = dyn::read_tables(table_file, p.L_kind);
-  log::info("simulate: {} s, {} loop, table {} ({} rows, {})", p.sim.duration,
+  common::log::info("simulate: {} s, {} loop, table {} ({} rows, {})", p.sim.duration,
             p.ctrl.closed_loop ? "closed" : "open", table_file.string(), tables.x.size(),
             tables.L_column);
-  OutputDir out(o.out);  // created before the run: a bad -o fails fast
+  common::OutputDir out(o.out);  // created before the run: a bad -o fails fast
   dyn::SimHooks hooks;
-  std::unique_ptr<Progress> bar;
+  std::unique_ptr<common::Progress> bar;
   const long n = static_cast<long>(std::floor(p.sim.duration / p.ctrl.Ts + 1e-9));
-  if (p.sim.duration >= 20.0) bar = std::make_unique<Progress>("simulate", static_cast<std::size_t>(n / 1000 + 1));
+  if (p.sim.duration >= 20.0) bar = std::make_unique<common::Progress>("simulate", static_cast<std::size_t>(n / 1000 + 1));
   if (bar) hooks.on_sample = [&](long k, long) { if (k % 1000 == 0) bar->tick(); };
   const dyn::SimResult r = dyn::simulate(p, tables, hooks);
   if (bar) bar->done();
   dyn::write_simulation(out, p, tables, r);
   out.commit();
   const dyn::StepMetrics m = dyn::position_metrics(p, r);
-  log::info("simulate: final x = {:.3f} mm, peak I = {:.3f} A, T = {:.2f} C, {} steps ({} rejected), "
+  common::log::info("simulate: final x = {:.3f} mm, peak I = {:.3f} A, T = {:.2f} C, {} steps ({} rejected), "
             "{} stop events -> {}",
-            m.final_value / units::mm, r.peak_current, r.final_state[dyn::idx::T] - units::celsius_offset,
+            m.final_value / common::units::mm, r.peak_current, r.final_state[dyn::idx::T] - common::units::celsius_offset,
             r.stats.steps, r.stats.rejected, r.stats.events, o.out);
-  return exit_ok;
+  return common::exit_ok;
 }
 }  // namespace
 

@@ -29,11 +29,11 @@ void register_solve(CLI::App& app, Action& action) {
   cmd->callback([o, &action] {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
-      const double x = o->x_mm ? *o->x_mm * units::mm : c.default_x();
+      const double x = o->x_mm ? *o->x_mm * common::units::mm : c.default_x();
       if (o->x_mm) c.model.check_position(x, "--x");  // as the case's x_mm: finite, in the stroke
       const SolveRun run = run_solve(c, x);
-      log::debug("newton:\n{}", solver::format_history(run.solution.history));
-      OutputDir out(o->out);
+      common::log::debug("newton:\n{}", solver::format_history(run.solution.history));
+      common::OutputDir out(o->out);
       write_solve_outputs(out, "", c, run);
       out.commit();
       const auto& s = run.solution;

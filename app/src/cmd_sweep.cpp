@@ -59,7 +59,7 @@ void register_sweep(CLI::App& app, Action& action) {
       so.threads = o->threads;
       so.keep_solutions = o->render;
       const postproc::SweepResult r = postproc::run_sweep(c.model, so);
-      OutputDir out(o->out);
+      common::OutputDir out(o->out);
       postproc::write_sweep_outputs(out, "", r);
       std::string frames;
       if (rs) {

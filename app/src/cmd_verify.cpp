@@ -37,7 +37,7 @@ void register_verify(CLI::App& app, Action& action) {
   cmd->callback([o, &action] {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
-      OutputDir out(o->out);
+      common::OutputDir out(o->out);
       const VerifyRun run = run_verify_stage(c, o->rq, out, "");
       for (std::size_t k = 0; k < run.candidates.size(); ++k) {
         const auto& v = run.verdicts[k];
@@ -49,7 +49,7 @@ void register_verify(CLI::App& app, Action& action) {
       if (run.verified == 0) {
         fmt::print("verify: no candidate could be verified -> {}\n", o->out);
         out.commit();
-        return exit_solver_error;
+        return common::exit_solver_error;
       }
       out.commit();
       if (run.recommended)
@@ -61,7 +61,7 @@ void register_verify(CLI::App& app, Action& action) {
                                              run.verdicts[*run.closest].details.front())
                                : "",
                    o->out);
-      return exit_ok;
+      return common::exit_ok;
     };
   });
 }

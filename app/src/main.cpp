@@ -13,7 +13,7 @@
 namespace {
 extern "C" void on_signal(int sig) {
   // Ctrl-C during a long sweep: leave no half-written output behind.
-  vca::remove_all_staging_dirs();
+  vca::common::remove_all_staging_dirs();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -43,22 +43,22 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : vca::exit_input_error;
+    return code == 0 ? 0 : vca::common::exit_input_error;
   }
-  vca::log::set_level(quiet ? vca::log::Level::Error
-                            : (verbose ? vca::log::Level::Debug : vca::log::Level::Info));
+  vca::common::log::set_level(quiet ? vca::common::log::Level::Error
+                            : (verbose ? vca::common::log::Level::Debug : vca::common::log::Level::Info));
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    return action ? action() : vca::exit_ok;
-  } catch (const vca::InputError& e) {
+    return action ? action() : vca::common::exit_ok;
+  } catch (const vca::common::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return vca::exit_input_error;
-  } catch (const vca::SolverError& e) {
+    return vca::common::exit_input_error;
+  } catch (const vca::common::SolverError& e) {
     std::fprintf(stderr, "solver error: %s\n", e.what());
-    return vca::exit_solver_error;
+    return vca::common::exit_solver_error;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
-    return vca::exit_internal_error;
+    return vca::common::exit_internal_error;
   }
 }

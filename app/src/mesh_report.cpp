@@ -9,7 +9,7 @@ nlohmann::ordered_json mesh_report(const casefile::Case& c, const mesh::Problem&
                                    const mesh::MeshStats& stats, double x) {
   nlohmann::ordered_json j;
   j["case"] = c.model.name;
-  j["x_mm"] = x / units::mm;
+  j["x_mm"] = x / common::units::mm;
   j["triangles"] = stats.triangles;
   j["nodes"] = stats.nodes;
   j["vertices"] = stats.vertices;
@@ -23,12 +23,12 @@ nlohmann::ordered_json mesh_report(const casefile::Case& c, const mesh::Problem&
     r["name"] = m.regions[k].name;
     r["material"] = m.regions[k].material;
     r["triangles"] = measures[k].triangles;
-    r["area_mm2"] = measures[k].area / units::mm2;
-    r["volume_mm3"] = measures[k].volume / units::mm3;
+    r["area_mm2"] = measures[k].area / common::units::mm2;
+    r["volume_mm3"] = measures[k].volume / common::units::mm3;
     if (k < pb.regions.size()) {
       // The exact value of the described polygon, for comparison (equal for straight edges).
-      r["exact_area_mm2"] = pb.regions[k].boundary.signed_area() / units::mm2;
-      r["exact_volume_mm3"] = 2 * std::numbers::pi * pb.regions[k].boundary.moment_r() / units::mm3;
+      r["exact_area_mm2"] = pb.regions[k].boundary.signed_area() / common::units::mm2;
+      r["exact_volume_mm3"] = 2 * std::numbers::pi * pb.regions[k].boundary.moment_r() / common::units::mm3;
     }
     regions.push_back(r);
   }

@@ -21,7 +21,7 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
   char x = 0, extra = 0;
   std::istringstream in(text);
   if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 64 || h < 64 || w > 8192 || h > 8192)
-    throw InputError("", option, 0, fmt::format("'{}' is not WIDTHxHEIGHT in pixels, each 64..8192", text));
+    throw common::InputError("", option, 0, fmt::format("'{}' is not WIDTHxHEIGHT in pixels, each 64..8192", text));
   return {w, h};
 }
 
@@ -40,8 +40,8 @@ mesh::Box parse_window_mm(const std::string& text, const std::string& option) {
     }
   }
   if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2]))
-    throw InputError("", option, 0, fmt::format("'{}' is not r0,r1,z0,z1 in mm with r1 > r0 and z1 > z0", text));
-  return {v[0] * units::mm, v[1] * units::mm, v[2] * units::mm, v[3] * units::mm};
+    throw common::InputError("", option, 0, fmt::format("'{}' is not r0,r1,z0,z1 in mm with r1 > r0 and z1 > z0", text));
+  return {v[0] * common::units::mm, v[1] * common::units::mm, v[2] * common::units::mm, v[3] * common::units::mm};
 }
 
 CoilOutline coil_outline(const mesh::Problem& p, const std::string& coil) {
@@ -60,7 +60,7 @@ ImageFields image_fields(const mesh::TriMesh& mesh, const Eigen::VectorXd& A) {
   return f;
 }
 
-nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c,
+nlohmann::ordered_json write_render_outputs(common::OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                             const SolveRun& run, const RenderSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TriMesh& m = run.mesh;
@@ -108,7 +108,7 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   const postproc::SaturationReport& verdict = run.at.row.sat;
 
   const double current = run.problem.coils.empty() ? 0.0 : run.problem.coils.front().current;
-  opt.title = run.problem.coils.empty() ? fmt::format("{}: x = {:.1f} mm", c.model.name, run.x / units::mm)
+  opt.title = run.problem.coils.empty() ? fmt::format("{}: x = {:.1f} mm", c.model.name, run.x / common::units::mm)
                                         : render::plot_title(c.model.name, run.x, current);
   render::PlotOptions sat_opt = opt;
   sat_opt.title = opt.title + " - " + saturation_verdict_text(verdict);
@@ -132,11 +132,11 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   const auto& w = fd.frame.window;
   nlohmann::ordered_json j;
   j["case"] = c.model.name;
-  j["x_mm"] = run.x / units::mm;
+  j["x_mm"] = run.x / common::units::mm;
   j["I_A"] = current;
   j["width_px"] = opt.width;
   j["height_px"] = opt.height;
-  j["window_mm"] = {w.r0 / units::mm, w.r1 / units::mm, w.z0 / units::mm, w.z1 / units::mm};
+  j["window_mm"] = {w.r0 / common::units::mm, w.r1 / common::units::mm, w.z0 / common::units::mm, w.z1 / common::units::mm};
   j["colorbar_max_T"] = fd.frame.cbar_hi;
   j["B_max_in_view_T"] = fd.B_max_in_view;
   j["flux_per_line_Wb"] = 2 * std::numbers::pi * fd.dpsi;
@@ -146,8 +146,8 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   sj["iron"] = sa.any_iron;
   sj["max_B_T"] = sa.max_B;
   sj["max_ratio"] = sa.max_ratio;
-  sj["max_r_mm"] = sa.max_at.x() / units::mm;
-  sj["max_z_mm"] = sa.max_at.y() / units::mm;
+  sj["max_r_mm"] = sa.max_at.x() / common::units::mm;
+  sj["max_z_mm"] = sa.max_at.y() / common::units::mm;
   sj["max_region"] = sa.max_region >= 0 ? shown.regions[static_cast<std::size_t>(sa.max_region)].name : "";
   sj["knee_T"] = sa.max_region >= 0 ? sat[static_cast<std::size_t>(sa.max_region)].knee : 0.0;
   // (T3.16) saturated is the one verdict (as solve.json and sweep.json); the nodal maximum above
@@ -163,7 +163,7 @@ nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& p
   j["saturation"] = sj;
   if (coil_window) {
     const mesh::Box& b = *coil_window;
-    j["coil_window_mm"] = {b.r0 / units::mm, b.r1 / units::mm, b.z0 / units::mm, b.z1 / units::mm};
+    j["coil_window_mm"] = {b.r0 / common::units::mm, b.r1 / common::units::mm, b.z0 / common::units::mm, b.z1 / common::units::mm};
   }
   nlohmann::ordered_json files = {prefix + "flux_density.png", prefix + "saturation.png"};
   if (mi) files.push_back(prefix + "flux_density_mirror.png");

@@ -52,7 +52,7 @@ CoilOutline coil_outline(const mesh::Problem& p, const std::string& coil);
 /// Render the solve @p run and write `<prefix>flux_density.png`, `<prefix>saturation.png`,
 /// `<prefix>flux_density_mirror.png` (if settings.mirror_image) and `<prefix>render.json`.
 /// Returns the JSON written.
-nlohmann::ordered_json write_render_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c,
+nlohmann::ordered_json write_render_outputs(common::OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                             const SolveRun& run, const RenderSettings& settings);
 
 }  // namespace vca::app

@@ -66,7 +66,7 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
   const postproc::SweepRow& row = at.row;
   nlohmann::ordered_json j;
   j["case"] = c.model.name;
-  j["x_mm"] = run.x / units::mm;
+  j["x_mm"] = run.x / common::units::mm;
   j["dofs"] = s.dofs;
   j["element_order"] = s.order;
   j["quadrature_degree"] = s.quadrature_degree;
@@ -74,7 +74,7 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
   j["nodes"] = run.mesh.nodes.size();
   // How the problem was posed and meshed (the sweep's way, issue 11.3).
   j["coil_model"] = at.setup.coil_model == mesh::CoilModel::Band ? "band" : "conforming";
-  j["mesh_x_mm"] = at.mesh_x / units::mm;
+  j["mesh_x_mm"] = at.mesh_x / common::units::mm;
   j["newton_iterations"] = s.newton_iterations;
   j["final_residual"] = s.final_residual;
   j["energy_J"] = s.energy_J;
@@ -88,12 +88,12 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
     cj["name"] = coil.name;
     cj["turns"] = coil.turns;
     cj["current_A"] = coil.current;
-    cj["J_A_per_mm2"] = coil.current_density() / units::A_per_mm2;
+    cj["J_A_per_mm2"] = coil.current_density() / common::units::A_per_mm2;
     cj["psi_Wb"] = solver::coil_flux_linkage(run.mesh, q, coil, s.A);
     cj["F_lorentz_N"] = solver::coil_force_z(run.mesh, q, coil, s.A);
     if (coil.window)
-      cj["window_mm"] = {coil.window->r0 / units::mm, coil.window->r1 / units::mm, coil.window->z0 / units::mm,
-                         coil.window->z1 / units::mm};
+      cj["window_mm"] = {coil.window->r0 / common::units::mm, coil.window->r1 / common::units::mm, coil.window->z0 / common::units::mm,
+                         coil.window->z1 / common::units::mm};
     if (coil.region >= 0) cj["region"] = run.problem.regions[static_cast<std::size_t>(coil.region)].name;
     coils.push_back(cj);
   }
@@ -112,8 +112,8 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
     d["psi_Wb"] = num(row.psi);
     d["psi_magnet_Wb"] = num(row.psi_magnet);
     d["kB_exact_Vs_per_m"] = num(row.kB_exact);
-    d["L_inc_mH"] = num(row.L_inc / units::mH);
-    d["L_app_mH"] = num(row.L_app / units::mH);
+    d["L_inc_mH"] = num(row.L_inc / common::units::mH);
+    d["L_app_mH"] = num(row.L_app / common::units::mH);
     j["driven_coil"] = d;
   }
   // (T3.16) The one saturation verdict, as sweep.json's saturation.verdict at this position.
@@ -172,7 +172,7 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
 // coil_fraction: the fraction of each cell's area inside the coil's cross-section (1 in a
 // conforming coil region; in a band mesh the coil is a window in the band region "coil_band",
 // whose cells the region tag marks as a whole: coil_fraction shows where the coil sits at x).
-void write_solve_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run) {
+void write_solve_outputs(common::OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run) {
   const solver::Solution& s = run.solution;
   const mesh::TriMesh& m = run.mesh;
   mesh::VtuField A{"A_Wb_per_m", 1, std::vector<double>(s.A.data(), s.A.data() + s.A.size())};

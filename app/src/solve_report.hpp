@@ -46,6 +46,6 @@ std::string saturation_verdict_text(const postproc::SaturationReport& s);
 nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run);
 
 /// Write `<prefix>solution.vtu` and `<prefix>solve.json` into @p out (prefix e.g. "solve/").
-void write_solve_outputs(OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run);
+void write_solve_outputs(common::OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run);
 
 }  // namespace vca::app

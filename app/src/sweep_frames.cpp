@@ -31,7 +31,7 @@ int title_decimals(const std::vector<double>& x) {
   for (int d = 1; d < 4; ++d) {
     bool distinct = true;
     for (std::size_t i = 1; i < x.size() && distinct; ++i)
-      distinct = fmt::format("{:.{}f}", x[i - 1] / units::mm, d) != fmt::format("{:.{}f}", x[i] / units::mm, d);
+      distinct = fmt::format("{:.{}f}", x[i - 1] / common::units::mm, d) != fmt::format("{:.{}f}", x[i] / common::units::mm, d);
     if (distinct) return d;
   }
   return 4;
@@ -44,7 +44,7 @@ int title_decimals(const std::vector<double>& x) {
 // instead of a full field per frame. One Renderer (OSMesa context) on this thread; the PNG of
 // frame i is encoded and written on a second thread while frame i + 1 is drawn (the files are
 // the same either way).
-nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& prefix, const casefile::Case& c,
+nlohmann::ordered_json write_sweep_frames(common::OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                           const postproc::SweepResult& r, const RenderSettings& settings) {
   const auto t_start = Clock::now();
   if (r.A.size() != r.rows.size()) throw std::logic_error("write_sweep_frames: the sweep kept no solutions");
@@ -53,7 +53,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
   const std::string dir = prefix + "frames/";
   auto file_name = [](std::size_t i) { return fmt::format("frame_{:04d}.png", i); };
 
-  Progress progress(fmt::format("render {} frames", n), 2 * n);
+  common::Progress progress(fmt::format("render {} frames", n), 2 * n);
   render::Renderer renderer;
   render::PlotOptions base = settings.options;
   base.mirror = false;
@@ -79,7 +79,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
     const ImageFields f = image_fields(m, r.A[i]);
     t_recovery += since(t0);
     render::PlotOptions o = fixed;
-    o.title = fmt::format("{}: x = {:.{}f} mm, I = {:.2f} A", r.case_name, row.x / units::mm, decimals, row.I);
+    o.title = fmt::format("{}: x = {:.{}f} mm, I = {:.2f} A", r.case_name, row.x / common::units::mm, decimals, row.I);
     const CoilOutline co = coil_outline(c.model.problem_at(row.x, c.model.cvca ? mesh::CoilModel::Band : mesh::CoilModel::Conforming), r.coil_name);
     const std::optional<mesh::Box>& coil = co.window;
     if (coil) {
@@ -101,14 +101,14 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
     flux_per_line = 2 * std::numbers::pi * img.dpsi;
     nlohmann::ordered_json e;
     e["file"] = file_name(i);
-    e["x_mm"] = row.x / units::mm;
+    e["x_mm"] = row.x / common::units::mm;
     e["I_A"] = row.I;
     e["colorbar_T"] = {img.frame.cbar_lo, img.frame.cbar_hi};
     e["flux_per_line_Wb"] = flux_per_line;
     e["flux_lines"] = img.psi_levels.size();
     e["B_max_in_view_T"] = img.B_max_in_view;
     if (coil)
-      e["coil_window_mm"] = {coil->r0 / units::mm, coil->r1 / units::mm, coil->z0 / units::mm, coil->z1 / units::mm};
+      e["coil_window_mm"] = {coil->r0 / common::units::mm, coil->r1 / common::units::mm, coil->z0 / common::units::mm, coil->z1 / common::units::mm};
     list.push_back(std::move(e));
     progress.tick();
   }
@@ -124,7 +124,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
   j["I_A"] = r.currents.front();
   j["width_px"] = fixed.width;
   j["height_px"] = fixed.height;
-  j["window_mm"] = {w.r0 / units::mm, w.r1 / units::mm, w.z0 / units::mm, w.z1 / units::mm};
+  j["window_mm"] = {w.r0 / common::units::mm, w.r1 / common::units::mm, w.z0 / common::units::mm, w.z1 / common::units::mm};
   j["colorbar_T"] = {0.0, cbar_hi};
   j["colorbar_max_from"] = rs.B_max ? "[render] B_max_T" : "max over frames of |B| in view";
   j["colorbar_px"] = {frame0.cbar_x0, frame0.cbar_y0, frame0.cbar_x1, frame0.cbar_y1};
@@ -140,7 +140,7 @@ nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& pre
   j["wall_s"] = wall;
   j["per_frame_s"] = {{"recovery_twice", t_recovery / n}, {"render", t_render / n}, {"png", t_png / n}, {"all", wall / n}};
   out.write_text(dir + "frames.json", j.dump(2) + "\n");
-  log::debug("frames: {} x {:.1f} ms (recovery x2 {:.1f}, render {:.1f}, png {:.1f})", n, 1e3 * wall / n,
+  common::log::debug("frames: {} x {:.1f} ms (recovery x2 {:.1f}, render {:.1f}, png {:.1f})", n, 1e3 * wall / n,
              1e3 * t_recovery / n, 1e3 * t_render / n, 1e3 * t_png / n);
   return j;
 }

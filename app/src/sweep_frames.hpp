@@ -20,7 +20,7 @@ namespace vca::app {
 /// frames (the case's [render] values where it sets them, else render::SeriesScale's), the coil
 /// window of the fixed band mesh is outlined at its position, the title gives x and I.
 /// Throws std::logic_error if the sweep kept no solutions. Returns frames.json.
-nlohmann::ordered_json write_sweep_frames(OutputDir& out, const std::string& prefix, const casefile::Case& c,
+nlohmann::ordered_json write_sweep_frames(common::OutputDir& out, const std::string& prefix, const casefile::Case& c,
                                           const postproc::SweepResult& r, const RenderSettings& settings);
 
 }  // namespace vca::app

@@ -18,9 +18,9 @@ namespace vca::app {
 design::VerifyOptions verify_options(const casefile::Case& c, const VerifyRequest& rq) {
   design::VerifyOptions o = casefile::verify_options(c);
   if (rq.positions < 2 || rq.positions > 2000)
-    throw InputError("", "--positions", 0, fmt::format("{} screening positions: give 2..2000", rq.positions));
+    throw common::InputError("", "--positions", 0, fmt::format("{} screening positions: give 2..2000", rq.positions));
   for (double I : rq.currents)
-    if (!std::isfinite(I)) throw InputError("", "--currents", 0, "currents must be finite numbers");
+    if (!std::isfinite(I)) throw common::InputError("", "--currents", 0, "currents must be finite numbers");
   o.positions = rq.positions;
   o.currents = rq.currents;
   o.threads = rq.threads;
@@ -28,7 +28,7 @@ design::VerifyOptions verify_options(const casefile::Case& c, const VerifyReques
   return o;
 }
 
-VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, OutputDir& out, const std::string& prefix) {
+VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, common::OutputDir& out, const std::string& prefix) {
   const auto t0 = std::chrono::steady_clock::now();
   const design::DesignSettings s = casefile::design_settings(c);
   const design::VerifyOptions o = verify_options(c, rq);
@@ -39,17 +39,17 @@ VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, Out
     run.candidates = design::pareto_candidates(s, front, rq.rows);
   } else {
     if (!c.model.cvca)
-      throw InputError(c.file.string(), "cvca", 0,
+      throw common::InputError(c.file.string(), "cvca", 0,
                        "vca verify checks [cvca] designs: the case has none (give --pareto FILE.csv from vca optimize)");
-    if (rq.rows != "all") throw InputError("", "--rows", 0, "--rows needs --pareto");
+    if (rq.rows != "all") throw common::InputError("", "--rows", 0, "--rows needs --pareto");
     run.candidates = design::case_candidates(s, *c.model.cvca);
   }
   if (run.candidates.size() > 5000)
-    throw InputError("", "--rows", 0, fmt::format("{} candidates: verify at most 5000 at once", run.candidates.size()));
+    throw common::InputError("", "--rows", 0, fmt::format("{} candidates: verify at most 5000 at once", run.candidates.size()));
   for (const auto& cand : run.candidates)
-    for (const auto& w : cand.geometry.warnings) log::debug("{}: {}", cand.label, w);
+    for (const auto& w : cand.geometry.warnings) common::log::debug("{}: {}", cand.label, w);
 
-  Progress bar(fmt::format("verify {} candidates x {} positions", run.candidates.size(), o.positions),
+  common::Progress bar(fmt::format("verify {} candidates x {} positions", run.candidates.size(), o.positions),
                run.candidates.size());
   run.verdicts = design::verify_candidates(s, run.candidates, o, [&](std::size_t) { bar.tick(); });
   bar.done();
@@ -71,7 +71,7 @@ VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, Out
   in.verdicts = &run.verdicts;
   in.recommended = run.recommended;
   in.closest = run.closest;
-  in.threads = rq.threads ? rq.threads : default_thread_count();
+  in.threads = rq.threads ? rq.threads : common::default_thread_count();
   in.wall_s = run.wall_s;
   out.write_text(prefix + "verify.json", design::verify_json_text(in));
   if (!front.empty()) {

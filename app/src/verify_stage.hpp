@@ -34,6 +34,6 @@ struct VerifyRun {
 design::VerifyOptions verify_options(const casefile::Case& c, const VerifyRequest& rq);
 
 /// Run the verification and stage its outputs under @p prefix (the caller commits).
-VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, OutputDir& out, const std::string& prefix);
+VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, common::OutputDir& out, const std::string& prefix);
 
 }  // namespace vca::app

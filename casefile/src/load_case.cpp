@@ -12,7 +12,7 @@ const toml::table* detail::section(const toml::table& root, const std::string& f
   if (node == nullptr) return nullptr;
   const toml::table* table = node->as_table();
   if (table == nullptr)
-    throw InputError(file, key, static_cast<int>(node->source().begin.line),
+    throw common::InputError(file, key, static_cast<int>(node->source().begin.line),
                      fmt::format("must be a table ([{}])", key));
   return table;
 }

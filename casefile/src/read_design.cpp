@@ -33,7 +33,7 @@ std::array<double, 3> read_triple_mm(TomlReader& t, const std::string& key, std:
   if (v.size() != 3) t.fail(key, fmt::format("expected 3 values [r, g, r_m] in mm, got {}", v.size()));
   for (double x : v)
     if (!(x > 0)) t.fail(key, "values must be positive");
-  return {v[0] * units::mm, v[1] * units::mm, v[2] * units::mm};
+  return {v[0] * common::units::mm, v[1] * common::units::mm, v[2] * common::units::mm};
 }
 
 std::size_t read_count(TomlReader& t, const std::string& key, long long fallback, long long min) {
@@ -62,14 +62,14 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
 
   // Table 1.
   s.bounds.B_g = read_interval(t, "B_g_T", 0.0, 2.0, 1.0);
-  s.bounds.J = read_interval(t, "J_A_per_mm2", 0.0, 6.5, units::A_per_mm2);
-  s.bounds.l_m = read_interval(t, "l_m_mm", 0.0, 900.0, units::mm);
-  s.bounds.l = read_interval(t, "l_mm", 0.0, 90.0, units::mm);
+  s.bounds.J = read_interval(t, "J_A_per_mm2", 0.0, 6.5, common::units::A_per_mm2);
+  s.bounds.l_m = read_interval(t, "l_m_mm", 0.0, 900.0, common::units::mm);
+  s.bounds.l = read_interval(t, "l_mm", 0.0, 90.0, common::units::mm);
 
   // Constraints g3-g6 and the coil data of section 2.1.
   s.spec.F = t.get_positive("F_N", 15.0);
-  s.spec.s = t.get_positive("s_mm", 65.0) * units::mm;
-  s.spec.c = t.get_nonnegative("c_mm", 2.0) * units::mm;
+  s.spec.s = t.get_positive("s_mm", 65.0) * common::units::mm;
+  s.spec.c = t.get_nonnegative("c_mm", 2.0) * common::units::mm;
   s.spec.P_max = t.get_positive("P_max_W", 40.0);
   s.spec.N = t.get_positive("N", s.spec.N);
   s.spec.rho = t.get_positive("rho_ohm_m", 1.68e-8);
@@ -90,7 +90,7 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   if (H) {
     if (!(*H < 0)) t.fail("H_m_kA_per_m", fmt::format("must be negative (second quadrant), got {}", *H));
     if (!(*B > 0)) t.fail("B_m_T", fmt::format("must be positive, got {}", *B));
-    s.spec.H_m = *H * units::kA_per_m;
+    s.spec.H_m = *H * common::units::kA_per_m;
     s.spec.B_m = *B;
     s.working_point_from_line = false;
   } else {
@@ -106,8 +106,8 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
     const WorkingPoint wp = max_energy_point(s.line);
     if (mat->second.H_knee < 0 && wp.H_m < mat->second.H_knee)
       t.fail("magnet_material", fmt::format("the maximum-energy point H = {:.1f} kA/m lies beyond the "
-                                            "knee H_knee = {:.1f} kA/m of '{}'", wp.H_m / units::kA_per_m,
-                                            mat->second.H_knee / units::kA_per_m, s.magnet_material));
+                                            "knee H_knee = {:.1f} kA/m of '{}'", wp.H_m / common::units::kA_per_m,
+                                            mat->second.H_knee / common::units::kA_per_m, s.magnet_material));
     s.spec.H_m = wp.H_m;
     s.spec.B_m = wp.B_m;
   }

@@ -24,21 +24,21 @@ fs::path resolve(const fs::path& case_file, const std::string& rel) {
   return case_file.parent_path() / p;
 }
 
-double celsius_to_K(double T_C) { return T_C + units::celsius_offset; }
+double celsius_to_K(double T_C) { return T_C + common::units::celsius_offset; }
 
 void parse_mechanical(TomlReader& r, MechanicalParams& m) {
-  m.m = r.get_positive("m_g", m.m / units::gram) * units::gram;
+  m.m = r.get_positive("m_g", m.m / common::units::gram) * common::units::gram;
   m.c = r.get_nonnegative("c_N_s_per_m", m.c);
   m.k_s = r.get_nonnegative("k_s_N_per_m", m.k_s);
   if (auto kB = r.get_double_opt("k_B_V_s_per_m")) {
     if (*kB < 0) r.fail("k_B_V_s_per_m", fmt::format("must not be negative (got {})", *kB));
     m.k_B = *kB;
   }
-  m.x_min = r.get_double("x_min_mm", m.x_min / units::mm) * units::mm;
-  m.x_max = r.get_double("x_max_mm", m.x_max / units::mm) * units::mm;
+  m.x_min = r.get_double("x_min_mm", m.x_min / common::units::mm) * common::units::mm;
+  m.x_max = r.get_double("x_max_mm", m.x_max / common::units::mm) * common::units::mm;
   if (!(m.x_max > m.x_min))
-    r.fail("x_max_mm", fmt::format("x_max ({} mm) must be above x_min ({} mm)", m.x_max / units::mm,
-                                   m.x_min / units::mm));
+    r.fail("x_max_mm", fmt::format("x_max ({} mm) must be above x_min ({} mm)", m.x_max / common::units::mm,
+                                   m.x_min / common::units::mm));
 }
 
 void parse_thermal(TomlReader& r, ThermalParams& th, double& T0, const mesh::CvcaParams* cvca) {
@@ -56,9 +56,9 @@ void parse_thermal(TomlReader& r, ThermalParams& th, double& T0, const mesh::Cvc
   T0 = celsius_to_K(T0_C);
   th.T_inf = celsius_to_K(Tinf_C);
   th.T_ref = celsius_to_K(Tref_C);
-  th.x_offset = r.get_double("exposed_offset_mm", 0.0) * units::mm;
+  th.x_offset = r.get_double("exposed_offset_mm", 0.0) * common::units::mm;
   if (r.has("coil_diameter_mm")) {
-    th.D = r.get_positive("coil_diameter_mm") * units::mm;
+    th.D = r.get_positive("coil_diameter_mm") * common::units::mm;
   } else if (cvca != nullptr) {
     th.D = 2.0 * cvca->coil_r1();
   } else {
@@ -101,10 +101,10 @@ void parse_controller(TomlReader& r, ControllerParams& c) {
   c.Ts = r.get_positive("Ts_ms", c.Ts * 1e3) * 1e-3;
   c.u_max = r.get_positive("u_max_V", c.u_max);
   c.adc_bits = get_bits(r, "adc_bits");
-  c.adc_range = r.get_positive("adc_range_mm", c.adc_range / units::mm) * units::mm;
+  c.adc_range = r.get_positive("adc_range_mm", c.adc_range / common::units::mm) * common::units::mm;
   c.dac_bits = get_bits(r, "dac_bits");
   c.dac_full_scale = r.get_positive("dac_full_scale_V", c.dac_full_scale);
-  c.noise_sigma = r.get_nonnegative("noise_mm", 0.0) * units::mm;
+  c.noise_sigma = r.get_nonnegative("noise_mm", 0.0) * common::units::mm;
   const long long seed = r.get_int("seed", 1);
   if (seed < 0) r.fail("seed", "must not be negative");
   c.seed = static_cast<std::uint64_t>(seed);
@@ -113,13 +113,13 @@ void parse_controller(TomlReader& r, ControllerParams& c) {
 // Two-column CSV (t_s plus @p col) -> breakpoints, t strictly increasing.
 void read_series(const fs::path& file, const std::string& col, double scale, std::vector<double>& t,
                  std::vector<double>& v) {
-  const CsvTable csv = read_csv(file);
+  const common::CsvTable csv = common::read_csv(file);
   t = csv.values("t_s", file.string());
   v = csv.values(col, file.string());
-  if (t.empty()) throw InputError(file.string(), "t_s", 0, "no data rows");
+  if (t.empty()) throw common::InputError(file.string(), "t_s", 0, "no data rows");
   for (std::size_t i = 1; i < t.size(); ++i)
     if (!(t[i] > t[i - 1]))
-      throw InputError(file.string(), "t_s", 0,
+      throw common::InputError(file.string(), "t_s", 0,
                        fmt::format("time must be strictly increasing (row {}: {} s after {} s)",
                                    i + 1, t[i], t[i - 1]));
   for (double& x : v) x *= scale;
@@ -127,7 +127,7 @@ void read_series(const fs::path& file, const std::string& col, double scale, std
 
 void parse_input(TomlReader& r, Signal& s, bool closed_loop, const fs::path& case_file) {
   const std::string u = closed_loop ? "mm" : "V";
-  const double sc = closed_loop ? units::mm : 1.0;
+  const double sc = closed_loop ? common::units::mm : 1.0;
   const std::string type =
       r.get_choice("type", {"step", "ramp", "sine", "chirp", "steps", "piecewise"}, "step");
   s.t_start = r.get_nonnegative("t_start_s", 0.0);
@@ -174,7 +174,7 @@ dynamics::DynamicsParams detail::read_dynamics(const toml::table& root, const fs
   const toml::table* dt = section(root, file, "dynamics");
   if (dt == nullptr) {
     if (cvca == nullptr)
-      throw InputError(file, "dynamics", 0,
+      throw common::InputError(file, "dynamics", 0,
                        "the case has neither a [dynamics] nor a [cvca] section: the time-domain "
                        "model needs at least the coil diameter (dynamics.thermal.coil_diameter_mm)");
     return p;
@@ -189,10 +189,10 @@ dynamics::DynamicsParams detail::read_dynamics(const toml::table& root, const fs
               ? EmfModel::Paper
               : EmfModel::EnergyConsistent;
   parse_mechanical(r, p.mech);
-  p.x0 = r.get_double("x0_mm", p.mech.x_min / units::mm) * units::mm;
+  p.x0 = r.get_double("x0_mm", p.mech.x_min / common::units::mm) * common::units::mm;
   if (p.x0 < p.mech.x_min || p.x0 > p.mech.x_max)
-    r.fail("x0_mm", fmt::format("{} mm is outside the stops [{}, {}] mm", p.x0 / units::mm,
-                                p.mech.x_min / units::mm, p.mech.x_max / units::mm));
+    r.fail("x0_mm", fmt::format("{} mm is outside the stops [{}, {}] mm", p.x0 / common::units::mm,
+                                p.mech.x_min / common::units::mm, p.mech.x_max / common::units::mm));
   p.sim.duration = r.get_positive("duration_s", p.sim.duration);
   p.sim.rtol = r.get_positive("rtol", p.sim.rtol);
   if (p.sim.rtol < 1e-12 || p.sim.rtol > 1e-2)

@@ -22,11 +22,11 @@ using namespace vca::mesh;
 
 namespace {
 
-void read_bh_csv(const CsvTable& t, const std::string& source, MaterialSpec& m) {
+void read_bh_csv(const common::CsvTable& t, const std::string& source, MaterialSpec& m) {
   if (t.columns.size() < 2)
-    throw InputError(source, "", 1, "B-H table needs two columns: H_A_per_m, B_T");
+    throw common::InputError(source, "", 1, "B-H table needs two columns: H_A_per_m, B_T");
   const int ch = t.column("H_A_per_m"), cb = t.column("B_T");
-  if (ch < 0 || cb < 0) throw InputError(source, "", 1, "B-H table columns must be named H_A_per_m and B_T");
+  if (ch < 0 || cb < 0) throw common::InputError(source, "", 1, "B-H table columns must be named H_A_per_m and B_T");
   m.bh_H = t.values("H_A_per_m", source);
   m.bh_B = t.values("B_T", source);
 }
@@ -58,11 +58,11 @@ MaterialSpec detail::read_material(TomlReader& r, const std::string& name, const
       if (builtin) {
         if (file != "steel_1010_bh.csv") r.fail("bh_csv", "unknown built-in table");
         std::istringstream in(data::steel_1010_bh_csv);
-        read_bh_csv(parse_csv(in, "cases/materials/steel_1010_bh.csv"), "cases/materials/steel_1010_bh.csv", m);
+        read_bh_csv(common::parse_csv(in, "cases/materials/steel_1010_bh.csv"), "cases/materials/steel_1010_bh.csv", m);
       } else {
         const std::filesystem::path p = base_dir / file;
         if (!std::filesystem::exists(p)) r.fail("bh_csv", fmt::format("file '{}' not found", p.string()));
-        read_bh_csv(read_csv(p), p.string(), m);
+        read_bh_csv(common::read_csv(p), p.string(), m);
       }
     } else {
       m.bh_H = r.get_double_array("H_A_per_m");
@@ -76,10 +76,10 @@ MaterialSpec detail::read_material(TomlReader& r, const std::string& name, const
     // Recoil permeability either directly or from the normal coercivity: mu_r = Br / (mu0 Hcb).
     if (r.has("mu_r") && r.has("Hc_kA_per_m")) r.fail("Hc_kA_per_m", "give mu_r or Hc_kA_per_m, not both");
     if (r.has("Hc_kA_per_m"))
-      m.mu_r = m.Br / (constants::mu0 * r.get_positive("Hc_kA_per_m") * units::kA_per_m);
+      m.mu_r = m.Br / (common::constants::mu0 * r.get_positive("Hc_kA_per_m") * common::units::kA_per_m);
     else
       m.mu_r = r.get_positive("mu_r", 1.0);
-    m.H_knee = r.get_double("H_knee_kA_per_m", 0.0) * units::kA_per_m;
+    m.H_knee = r.get_double("H_knee_kA_per_m", 0.0) * common::units::kA_per_m;
     if (m.H_knee > 0) r.fail("H_knee_kA_per_m", "the demagnetisation knee field must be negative");
   }
   r.finish();

@@ -16,12 +16,12 @@ postproc::PostprocOptions detail::read_postproc(const toml::table& root, const s
   TomlReader r(file, *table, "postproc");
   if (r.has("B_knee_T")) o.B_knee = r.get_positive("B_knee_T");
   else r.accept("B_knee_T");
-  o.disc_diameter = r.get_positive("disc_diameter_mm", o.disc_diameter / units::mm) * units::mm;
-  o.sample_spacing = r.get_positive("sample_spacing_mm", o.sample_spacing / units::mm) * units::mm;
+  o.disc_diameter = r.get_positive("disc_diameter_mm", o.disc_diameter / common::units::mm) * common::units::mm;
+  o.sample_spacing = r.get_positive("sample_spacing_mm", o.sample_spacing / common::units::mm) * common::units::mm;
   if (o.sample_spacing > o.disc_diameter / 2)
     r.fail("sample_spacing_mm", fmt::format("must not exceed half the disc diameter ({} mm): a disc would hold "
-                                            "too few samples", o.disc_diameter / 2 / units::mm));
-  o.stress_band = r.get_nonnegative("stress_band_mm", o.stress_band / units::mm) * units::mm;
+                                            "too few samples", o.disc_diameter / 2 / common::units::mm));
+  o.stress_band = r.get_nonnegative("stress_band_mm", o.stress_band / common::units::mm) * common::units::mm;
   o.sat_threshold = r.get_double("sat_threshold", o.sat_threshold);
   if (!(o.sat_threshold > 0 && o.sat_threshold < 1))
     r.fail("sat_threshold", "must lie strictly between 0 and 1 (a volume fraction of an iron region; T3.16)");

@@ -16,7 +16,7 @@ using namespace vca::mesh;
 
 namespace {
 
-using units::mm;
+using common::units::mm;
 
 Box read_box_mm(TomlReader& r, const std::string& key) {
   const auto v = r.get_double_array(key);
@@ -41,7 +41,7 @@ double read_direction(TomlReader& r, const std::string& key, double fallback) {
     if (d == "+r") return 0.0;
     return std::numbers::pi;
   }
-  return r.get_double(key) * units::deg;
+  return r.get_double(key) * common::units::deg;
 }
 
 double read_sign(TomlReader& r, const std::string& key) {
@@ -69,7 +69,7 @@ Polygon read_polygon(TomlReader& r, double max_segment_angle, bool& has_arcs) {
       a.fail("edge", fmt::format("edge {} does not exist (edges are numbered 1..{}, edge k joins point k to k+1)", e, n));
     const double ang = a.get_double("angle_deg");
     if (ang == 0 || std::abs(ang) >= 360) a.fail("angle_deg", "arc angle must be nonzero and within (-360, 360) degrees");
-    edge_angle[static_cast<std::size_t>(e - 1)] = ang * units::deg;
+    edge_angle[static_cast<std::size_t>(e - 1)] = ang * common::units::deg;
     a.finish();
   }
   Polygon p;
@@ -107,7 +107,7 @@ CvcaParams read_cvca(TomlReader r) {
     p.current_given = true;
     r.accept("J_A_per_mm2");
   } else {
-    p.J = r.get_double("J_A_per_mm2") * units::A_per_mm2;
+    p.J = r.get_double("J_A_per_mm2") * common::units::A_per_mm2;
     r.accept("I_A");
   }
   p.x1 = r.get_positive("x1_mm") * mm;
@@ -163,7 +163,7 @@ void read_regions(TomlReader& top, Problem& pb, double max_seg) {
       r.accept("J_A_per_mm2");
     } else {
       // Gross current density J = N I / A  =>  I = J A / N.
-      c.current = sign * r.get_double("J_A_per_mm2") * units::A_per_mm2 * area / c.turns;
+      c.current = sign * r.get_double("J_A_per_mm2") * common::units::A_per_mm2 * area / c.turns;
       r.accept("current_A");
     }
     r.finish();
@@ -256,7 +256,7 @@ std::vector<double> read_positions(TomlReader& r, const std::string& file) {
   const double a = r.get_double("x_start_mm"), b = r.get_double("x_stop_mm"), h = r.get_positive("x_step_mm");
   if (b < a) r.fail("x_stop_mm", "must not be below x_start_mm");
   const long n = std::lround(std::floor((b - a) / h + 1e-9)) + 1;
-  if (n > 100000) throw InputError(file, "sweep.x_step_mm", r.line_of("x_step_mm"), "more than 100000 positions");
+  if (n > 100000) throw common::InputError(file, "sweep.x_step_mm", r.line_of("x_step_mm"), "more than 100000 positions");
   std::vector<double> v;
   for (long i = 0; i < n; ++i) v.push_back((a + h * static_cast<double>(i)) * mm);
   return v;
@@ -310,14 +310,14 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
     if (user_mesh.size == 0) pb.mesh.size = defaults.size;
     if (user_mesh.refine.empty()) pb.mesh.refine = defaults.refine;
   } else {
-    read_regions(top, pb, user_mesh.max_segment_deg * units::deg);
+    read_regions(top, pb, user_mesh.max_segment_deg * common::units::deg);
     pb.mesh = user_mesh;
     top.accept("cvca");
   }
   pb.name = c.name;
   for (const auto& [name, size] : pb.mesh.region_size)
     if (pb.region_index(name) < 0 && !(c.cvca && (name == "coil" || name == "coil_band")))
-      throw InputError(fname, "mesh.region_size_mm." + name, 0, fmt::format("no region named '{}'", name));
+      throw common::InputError(fname, "mesh.region_size_mm." + name, 0, fmt::format("no region named '{}'", name));
   for (auto& reg : pb.regions)
     if (reg.mesh_size > 0) pb.mesh.region_size[reg.name] = reg.mesh_size;
 
@@ -332,7 +332,7 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
     if (sw->has("J_A_per_mm2")) {
       if (!c.cvca) sw->fail("J_A_per_mm2", "only a [cvca] case converts J to a current; give currents_A");
       for (double j : sw->get_double_array("J_A_per_mm2"))
-        sweep.currents.push_back(j * units::A_per_mm2 * c.cvca->coil_area() / c.cvca->N);
+        sweep.currents.push_back(j * common::units::A_per_mm2 * c.cvca->coil_area() / c.cvca->N);
     }
     sw->accept("currents_A");
     sw->accept("J_A_per_mm2");

@@ -27,7 +27,7 @@ RenderSettings detail::read_render(const toml::table& root, const std::string& f
     const auto v = r.get_double_array("window_mm");
     if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2]))
       r.fail("window_mm", "must be [r0, r1, z0, z1] in mm with r1 > r0 and z1 > z0");
-    o.window = mesh::Box{v[0] * units::mm, v[1] * units::mm, v[2] * units::mm, v[3] * units::mm};
+    o.window = mesh::Box{v[0] * common::units::mm, v[1] * common::units::mm, v[2] * common::units::mm, v[3] * common::units::mm};
   }
   s.mirror_image = r.get_bool("mirror", s.mirror_image);
   o.flux_lines = static_cast<int>(r.get_int("flux_lines", o.flux_lines));

@@ -12,11 +12,11 @@ TomlReader::TomlReader(std::string file, const toml::table& table, std::string p
 
 toml::table TomlReader::parse_file(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file))
-    throw InputError(file.string(), "", 0, "file not found");
+    throw common::InputError(file.string(), "", 0, "file not found");
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
-    throw InputError(file.string(), "", static_cast<int>(e.source().begin.line),
+    throw common::InputError(file.string(), "", static_cast<int>(e.source().begin.line),
                      fmt::format("TOML syntax error: {}", e.description()));
   }
 }
@@ -36,7 +36,7 @@ int TomlReader::line_of(const std::string& key) const {
 const toml::node* TomlReader::node(const std::string& key) const { return table_.get(key); }
 
 void TomlReader::fail(const std::string& key, const std::string& reason) const {
-  throw InputError(file_, key_path(key), line_of(key), reason);
+  throw common::InputError(file_, key_path(key), line_of(key), reason);
 }
 
 const toml::node& TomlReader::require(const std::string& key) {
@@ -44,7 +44,7 @@ const toml::node& TomlReader::require(const std::string& key) {
   const toml::node* n = node(key);
   if (n == nullptr) {
     // Point at the table header line when the key is missing.
-    throw InputError(file_, key_path(key), static_cast<int>(table_.source().begin.line),
+    throw common::InputError(file_, key_path(key), static_cast<int>(table_.source().begin.line),
                      "missing required key");
   }
   return *n;
@@ -167,11 +167,11 @@ std::vector<double> TomlReader::get_double_array(const std::string& key) {
     else if (auto iv = e.as_integer())
       out.push_back(static_cast<double>(iv->get()));
     else
-      throw InputError(file_, fmt::format("{}[{}]", key_path(key), i),
+      throw common::InputError(file_, fmt::format("{}[{}]", key_path(key), i),
                        static_cast<int>(e.source().begin.line),
                        fmt::format("expected a number, got {}", type_name(e)));
     if (!std::isfinite(out.back()))
-      throw InputError(file_, fmt::format("{}[{}]", key_path(key), i),
+      throw common::InputError(file_, fmt::format("{}[{}]", key_path(key), i),
                        static_cast<int>(e.source().begin.line), "must be a finite number");
   }
   return out;
@@ -187,7 +187,7 @@ std::vector<std::vector<double>> TomlReader::get_double_matrix(const std::string
     const toml::array* ra = row.as_array();
     const std::string kp = fmt::format("{}[{}]", key_path(key), i);
     const int line = static_cast<int>(row.source().begin.line);
-    if (ra == nullptr) throw InputError(file_, kp, line, "expected an array of numbers");
+    if (ra == nullptr) throw common::InputError(file_, kp, line, "expected an array of numbers");
     std::vector<double> r;
     for (std::size_t j = 0; j < ra->size(); ++j) {
       const toml::node& e = *ra->get(j);
@@ -196,8 +196,8 @@ std::vector<std::vector<double>> TomlReader::get_double_matrix(const std::string
       else if (auto iv = e.as_integer())
         r.push_back(static_cast<double>(iv->get()));
       else
-        throw InputError(file_, kp, line, fmt::format("expected a number, got {}", type_name(e)));
-      if (!std::isfinite(r.back())) throw InputError(file_, kp, line, "must be a finite number");
+        throw common::InputError(file_, kp, line, fmt::format("expected a number, got {}", type_name(e)));
+      if (!std::isfinite(r.back())) throw common::InputError(file_, kp, line, "must be a finite number");
     }
     out.push_back(std::move(r));
   }
@@ -236,7 +236,7 @@ void TomlReader::finish() const {
   for (const auto& [k, v] : table_) {
     const std::string key(k.str());
     if (!used_.count(key))
-      throw InputError(file_, key_path(key), static_cast<int>(v.source().begin.line),
+      throw common::InputError(file_, key_path(key), static_cast<int>(v.source().begin.line),
                        "unknown key (misspelt, or not valid in this section)");
   }
 }

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace vca {
+namespace vca::common {
 
 int CsvTable::column(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
@@ -100,4 +100,4 @@ void write_csv(std::ostream& out, const CsvTable& table, int significant_digits)
   }
 }
 
-}  // namespace vca
+}  // namespace vca::common

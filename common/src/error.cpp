@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace vca {
+namespace vca::common {
 
 namespace {
 std::string compose(const std::string& file, const std::string& key, int line,
@@ -25,4 +25,4 @@ InputError::InputError(std::string file, std::string key, int line, std::string 
       reason_(std::move(reason)),
       line_(line) {}
 
-}  // namespace vca
+}  // namespace vca::common

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <mutex>
 
-namespace vca::log {
+namespace vca::common::log {
 
 namespace {
 std::atomic<Level> g_level{Level::Info};
@@ -21,4 +21,4 @@ void write(Level l, std::string_view message) {
                message.data());
 }
 
-}  // namespace vca::log
+}  // namespace vca::common::log

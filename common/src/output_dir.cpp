@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace vca {
+namespace vca::common {
 
 namespace {
 std::mutex g_live_mutex;
@@ -107,4 +107,4 @@ void remove_all_staging_dirs() noexcept {
   for (const auto& s : live_staging()) fs::remove_all(s, ec);
 }
 
-}  // namespace vca
+}  // namespace vca::common

@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace vca {
+namespace vca::common {
 
 unsigned default_thread_count() {
   if (const char* env = std::getenv("VCA_THREADS")) {
@@ -51,4 +51,4 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& body, u
   if (first) std::rethrow_exception(first);
 }
 
-}  // namespace vca
+}  // namespace vca::common

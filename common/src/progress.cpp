@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <unistd.h>
 
-namespace vca {
+namespace vca::common {
 
 Progress::Progress(std::string label, std::size_t total)
     : label_(std::move(label)),
@@ -44,4 +44,4 @@ void Progress::done() {
   }
 }
 
-}  // namespace vca
+}  // namespace vca::common

@@ -14,8 +14,8 @@
 
 namespace vca::design {
 
-using constants::mu0;
-using constants::pi;
+using common::constants::mu0;
+using common::constants::pi;
 
 double stator_flux(const DesignSettings& s, double r_m, double B_m) {
   return (s.stator_flux == StatorFlux::Remanence ? s.line.Br : B_m) * pi * r_m * r_m;
@@ -43,7 +43,7 @@ StatorSizing size_stator(const DesignSettings& s, const CircuitGeometry& geo, do
   st.x2 = std::sqrt(ri * ri + Phi_s / (pi * Bl)) - ri;
   st.x3 = std::max(st.x1, s.spec.s - geo.l_m);
   if (round_up_mm) {
-    auto up = [](double x) { return std::ceil(x / units::mm - 1e-9) * units::mm; };
+    auto up = [](double x) { return std::ceil(x / common::units::mm - 1e-9) * common::units::mm; };
     st.x1 = up(st.x1);
     st.x2 = up(st.x2);
     st.x3 = up(st.x3);
@@ -141,7 +141,7 @@ CircuitGeometry geometry_of(const CircuitDesign& d) {
 // solve (T5.4) for J at the forward B_g: J = F / (2 pi (r + g/2) l (g - c) B_g).
 RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   RoundedDesign rd;
-  const double mm = units::mm;
+  const double mm = common::units::mm;
   auto rnd = [&](double x) { return std::round(x / mm) * mm; };
   auto up = [&](double x) { return std::ceil(x / mm - 1e-9) * mm; };
   CircuitGeometry geo = geometry_of(d);
@@ -157,7 +157,7 @@ RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   const double k = 2.0 * pi * (geo.r + 0.5 * geo.g) * geo.l * (geo.g - s.spec.c) * rd.at_design_J.B_g;
   rd.J_required = s.spec.F / k;
   if (s.round_to_mm) {
-    const double step = 0.1 * units::A_per_mm2;
+    const double step = 0.1 * common::units::A_per_mm2;
     rd.J_required = std::ceil(rd.J_required / step - 1e-9) * step;
   }
   geo.J = rd.J_required;
@@ -166,7 +166,7 @@ RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   const bool J_ok = rd.J_required <= s.bounds.J.hi * (1 + 1e-12);
   const bool P_ok = rd.at_required_J.P <= s.spec.P_max * (1 + 1e-12);
   rd.feasible = J_ok && P_ok;
-  if (!J_ok) rd.note += fmt::format("J_required = {:.3f} A/mm^2 exceeds J_max. ", rd.J_required / units::A_per_mm2);
+  if (!J_ok) rd.note += fmt::format("J_required = {:.3f} A/mm^2 exceeds J_max. ", rd.J_required / common::units::A_per_mm2);
   if (!P_ok) rd.note += fmt::format("P = {:.2f} W exceeds P_max. ", rd.at_required_J.P);
   if (rd.at_design_J.B_g > s.B_limit)
     rd.note += fmt::format("Forward B_g = {:.2f} T exceeds the iron limit {:.2f} T (the pole side saturates). ",

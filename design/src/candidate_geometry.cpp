@@ -13,7 +13,7 @@ namespace vca::design {
 
 namespace {
 
-constexpr double mm = units::mm;
+constexpr double mm = common::units::mm;
 
 // Lengths as whole numbers of grid steps. When the grid divides a millimetre (1 um: 1000 steps
 // per mm) a length n is made as (n / steps_per_mm) * mm, i.e. exactly what the case reader
@@ -60,10 +60,10 @@ CircuitGeometry circuit_geometry(const mesh::CvcaParams& p) {
 
 CandidateGeometry candidate_geometry(const DesignSettings& s, const CandidateTemplate& t, const CircuitGeometry& geo) {
   if (!(s.stator_safety_factor > 0))
-    throw InputError(s.file, "design.stator_safety_factor", 0,
+    throw common::InputError(s.file, "design.stator_safety_factor", 0,
                      fmt::format("must be positive (got {})", s.stator_safety_factor));
   if (!(t.grid > 0) || t.stator_grid < 0)
-    throw InputError(s.file, "grid", 0, fmt::format("candidate grid {} m / stator grid {} m must be positive", t.grid, t.stator_grid));
+    throw common::InputError(s.file, "grid", 0, fmt::format("candidate grid {} m / stator grid {} m must be positive", t.grid, t.stator_grid));
   const Grid G(t.grid);
   // x1..x3 of the flux rule are rounded up to multiples of m grid steps.
   const long long m = t.stator_grid > 0 ? std::max(1LL, std::llround(t.stator_grid / t.grid)) : 1;
@@ -236,7 +236,7 @@ std::string cvca_toml_text(const mesh::CvcaParams& p) {
   if (p.current_given)
     s += fmt::format("I_A = {}\n", num(p.I));
   else
-    s += fmt::format("J_A_per_mm2 = {}\n", num(p.J / units::A_per_mm2));
+    s += fmt::format("J_A_per_mm2 = {}\n", num(p.J / common::units::A_per_mm2));
   s += fmt::format("x1_mm = {}\nx2_mm = {}\nx3_mm = {}\nx_mm = {}\n", len(p.x1), len(p.x2), len(p.x3), len(p.x));
   s += fmt::format("core_material = \"{}\"\nmagnet_material = \"{}\"\ncoil_material = \"{}\"\n", p.core_material,
                    p.magnet_material, p.coil_material);
@@ -246,7 +246,7 @@ std::string cvca_toml_text(const mesh::CvcaParams& p) {
                           : is(-pi / 2) ? "\"-z\""
                           : is(0)       ? "\"+r\""
                           : is(pi)      ? "\"-r\""
-                                        : num(p.direction / units::deg);
+                                        : num(p.direction / common::units::deg);
   s += fmt::format("magnetisation = {}\ncurrent_direction = \"{}\"\n", dir, p.coil_sign < 0 ? "-phi" : "+phi");
   return s;
 }

@@ -7,8 +7,8 @@
 
 namespace vca::design {
 
-using constants::mu0;
-using constants::pi;
+using common::constants::mu0;
+using common::constants::pi;
 
 // (T5.1)-(T5.4): F = i_w l_w B_g with l_w = 2 pi N_w (r + g/2) (T5.2) and i_w = l (g - c) J / N_w
 // (T5.3): the N_w turns that lie in the pole's flux band of height l carry the current of the

@@ -20,8 +20,8 @@ namespace vca::design {
 // r_m = sqrt(2 r u / B_m) < r (both still fall with J u, so this is the best design at g).
 std::optional<FrontPoint> cvca_front_point(const CircuitSpec& spec, const CvcaBounds& bounds, double g) {
   if (!(g > spec.c)) return std::nullopt;
-  const double Gm = -constants::mu0 * spec.H_m;  // g B_g = Gm l_m
-  const double a = spec.F / (2.0 * constants::pi * (g - spec.c));
+  const double Gm = -common::constants::mu0 * spec.H_m;  // g B_g = Gm l_m
+  const double a = spec.F / (2.0 * common::constants::pi * (g - spec.c));
   const double Bm = spec.B_m;
   const double Bg_max = std::min(bounds.B_g.hi, Gm * bounds.l_m.hi / g);
   if (!(Bg_max > 0) || Bg_max < bounds.B_g.lo || Gm * bounds.l_m.lo / g > Bg_max) return std::nullopt;

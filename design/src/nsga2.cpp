@@ -118,7 +118,7 @@ class Engine {
       }
       v[i] = viol;
     };
-    parallel_for(n, body, o_.threads);
+    common::parallel_for(n, body, o_.threads);
   }
 
   // Fronts of P -> rank and crowding (crowding only within feasible fronts; infeasible fronts

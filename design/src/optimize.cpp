@@ -21,9 +21,9 @@ namespace vca::design {
 
 namespace {
 
-constexpr double mm = units::mm;
-constexpr double mm3 = units::mm3;
-constexpr double Apmm2 = units::A_per_mm2;
+constexpr double mm = common::units::mm;
+constexpr double mm3 = common::units::mm3;
+constexpr double Apmm2 = common::units::A_per_mm2;
 
 // Number of samples of the analytic front for its reference hypervolume: the sampled curve's HV
 // approaches the exact one from below with an error O(1/n); 20000 leaves < 1e-4 (tested).
@@ -41,7 +41,7 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
 
   const auto& nr = res.nsga;
   if (nr.front.empty())
-    throw SolverError(fmt::format(
+    throw common::SolverError(fmt::format(
         "optimize: no feasible design after {} generations ({} evaluations); smallest constraint "
         "violation {:.3g}. Check the ranges, F_N, P_max_W and objective_max_mm in [design] of {}",
         nr.generations, nr.evaluations, *std::min_element(nr.violation.begin(), nr.violation.end()), s.file));
@@ -85,7 +85,7 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
   // The [cvca] by the one candidate mapping (candidate_geometry.hpp): the case's magnetisation,
   // current direction, c_in and x; the stator by the flux rule, whole millimetres when rounding.
   CandidateTemplate tmpl = candidate_template(s);
-  if (s.round_to_mm) tmpl.stator_grid = units::mm;
+  if (s.round_to_mm) tmpl.stator_grid = common::units::mm;
   const CandidateGeometry cg = candidate_geometry(s, tmpl, res.rounded.geo);
   res.cvca_stator = cg.stator;
   res.cvca = cg.cvca;
@@ -97,7 +97,7 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
 // ---- pareto.csv -------------------------------------------------------------------------------
 
 std::string pareto_csv_text(const OptimizeResult& res) {
-  CsvTable t;
+  common::CsvTable t;
   t.columns = {"B_g_T", "J_A_per_mm2", "l_m_mm", "l_mm", "r_mm", "g_mm", "r_m_mm", "F_N", "P_W",
                "i_w_A", "V_V", "R_ohm", "g6_P_minus_P_max_W", "g7_r_m_minus_r_mm", "g7_minus_r_m_mm",
                "g8_c_minus_g_mm", "violation", "Phi_Wb", "x1_mm", "x2_mm", "x3_mm", "R_A_mm", "L_A_mm",
@@ -111,7 +111,7 @@ std::string pareto_csv_text(const OptimizeResult& res) {
                       i == res.selected ? 1.0 : 0.0});
   }
   std::ostringstream os;
-  write_csv(os, t);
+  common::write_csv(os, t);
   return os.str();
 }
 
@@ -130,7 +130,7 @@ nlohmann::json design_json(const CircuitDesign& d, const StatorSizing& st) {
 }
 
 nlohmann::json forward_json(const ForwardResult& f) {
-  return {{"B_g_T", f.B_g}, {"H_m_kA_per_m", f.H_m / units::kA_per_m}, {"B_m_T", f.B_m}, {"F_N", f.F},
+  return {{"B_g_T", f.B_g}, {"H_m_kA_per_m", f.H_m / common::units::kA_per_m}, {"B_m_T", f.B_m}, {"F_N", f.F},
           {"P_W", f.P},     {"i_w_A", f.i_w}, {"V_V", f.V}, {"R_ohm", f.R},
           {"permeance_coefficient", f.permeance_coefficient}};
 }
@@ -147,7 +147,7 @@ nlohmann::json cvca_json(const mesh::CvcaParams& p) {
           {"x2_mm", p.x2 / mm},     {"x3_mm", p.x3 / mm},   {"x_mm", p.x / mm},
           {"core_material", p.core_material}, {"magnet_material", p.magnet_material},
           {"coil_material", p.coil_material}, {"R_A_mm", p.R_A() / mm}, {"L_A_mm", p.L_A() / mm},
-          {"magnetisation_deg", p.direction / units::deg}, {"current_direction", p.coil_sign < 0 ? "-phi" : "+phi"}};
+          {"magnetisation_deg", p.direction / common::units::deg}, {"current_direction", p.coil_sign < 0 ? "-phi" : "+phi"}};
 }
 
 const char* rule_name(SelectionRule r) {
@@ -191,14 +191,14 @@ std::string optimize_json_text(const OptimizeResult& res) {
   j["generations_to_99_9_percent_hv"] = res.generations_to_999;
   j["evaluations_to_99_9_percent_hv"] = res.evaluations_to_999;
 
-  j["working_point"] = {{"H_m_kA_per_m", s.spec.H_m / units::kA_per_m},
+  j["working_point"] = {{"H_m_kA_per_m", s.spec.H_m / common::units::kA_per_m},
                         {"B_m_T", s.spec.B_m},
                         {"source", s.working_point_from_line ? "maximum-energy point of the magnet's line"
                                                              : "H_m_kA_per_m, B_m_T from the case"},
                         {"magnet_material", s.magnet_material},
                         {"Br_T", s.line.Br},
                         {"mu_r", s.line.mu_r},
-                        {"Hc_kA_per_m", s.line.Hc() / units::kA_per_m}};
+                        {"Hc_kA_per_m", s.line.Hc() / common::units::kA_per_m}};
   j["settings"] = {
       {"B_g_T_min", s.bounds.B_g.lo}, {"B_g_T_max", s.bounds.B_g.hi},
       {"J_A_per_mm2_min", s.bounds.J.lo / Apmm2}, {"J_A_per_mm2_max", s.bounds.J.hi / Apmm2},
@@ -245,7 +245,7 @@ std::string optimize_json_text(const OptimizeResult& res) {
       {"B_g_T_from_ampere_eq5", t3.B_g_from_ampere},
       {"B_g_T_from_gauss_eq6", t3.B_g_from_gauss},
       {"P_W_eq13", t3.P},
-      {"H_m_kA_per_m_needed_eq5", t3.H_m_needed / units::kA_per_m},
+      {"H_m_kA_per_m_needed_eq5", t3.H_m_needed / common::units::kA_per_m},
       {"B_m_T_needed_eq6", t3.B_m_needed},
       {"l_m_mm_needed_eq5", t3.l_m_needed / mm},
       {"r_mm_needed_for_r_m_le_r", t3.r_needed_for_rm_le_r / mm},
@@ -315,11 +315,11 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   fig.height = 620;
   fig.require_font = false;
   const plot::RenderedFigure pic = plot::render(fig);
-  if (!pic.text) log::warn("pareto.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
+  if (!pic.text) common::log::warn("pareto.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
   return raster::encode_png(pic.image);
 }
 
-void write_optimize_outputs(const OptimizeResult& res, OutputDir& out, const std::string& prefix) {
+void write_optimize_outputs(const OptimizeResult& res, common::OutputDir& out, const std::string& prefix) {
   out.write_text(prefix + "pareto.csv", pareto_csv_text(res));
   out.write_text(prefix + "optimize.json", optimize_json_text(res));
   const auto png = pareto_png(res);

@@ -8,7 +8,7 @@ namespace vca::design {
 CircuitGeometry paper_table3() { return {15e-3, 5e-3, 15e-3, 60e-3, 6e-3, 6e6}; }
 
 Table3Check check_table3(const CircuitSpec& spec, const MagnetLine& line, const CvcaBounds& bounds) {
-  using constants::mu0;
+  using common::constants::mu0;
   Table3Check t;
   t.geo = paper_table3();
   const auto& q = t.geo;

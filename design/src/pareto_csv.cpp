@@ -23,7 +23,7 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-[[noreturn]] void rows_error(const std::string& reason) { throw InputError("", "--rows", 0, reason); }
+[[noreturn]] void rows_error(const std::string& reason) { throw common::InputError("", "--rows", 0, reason); }
 
 std::size_t parse_index(const std::string& text, const std::string& what) {
   const std::string t = trim(text);
@@ -45,7 +45,7 @@ const std::vector<std::string>& pareto_csv_columns() {
 std::vector<ParetoCsvRow> read_pareto_csv(const std::filesystem::path& file) {
   const std::string src = file.string();
   std::ifstream in(file);
-  if (!in) throw InputError(src, "", 0, "cannot open file (a pareto.csv written by `vca optimize`)");
+  if (!in) throw common::InputError(src, "", 0, "cannot open file (a pareto.csv written by `vca optimize`)");
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
@@ -68,17 +68,17 @@ std::vector<ParetoCsvRow> read_pareto_csv(const std::filesystem::path& file) {
     }
   }
   std::istringstream is(text);
-  const CsvTable t = parse_csv(is, src);  // throws (file, column, line) for a bad number
+  const common::CsvTable t = common::parse_csv(is, src);  // throws (file, column, line) for a bad number
 
   std::vector<int> col;
   for (const auto& c : pareto_csv_columns()) {
     const int i = t.column(c);
     if (i < 0)
-      throw InputError(src, c, header_line,
+      throw common::InputError(src, c, header_line,
                        "required column is missing from the header (is this a pareto.csv written by `vca optimize`?)");
     col.push_back(i);
   }
-  constexpr double mm = units::mm;
+  constexpr double mm = common::units::mm;
   std::vector<ParetoCsvRow> rows;
   rows.reserve(t.rows.size());
   std::size_t n_selected = 0;
@@ -92,11 +92,11 @@ std::vector<ParetoCsvRow> read_pareto_csv(const std::filesystem::path& file) {
     auto positive = [&](double scale) {
       const std::string& name = pareto_csv_columns()[k];
       const double v = next();
-      if (!(v > 0)) throw InputError(src, name, p.line, fmt::format("must be positive (got {})", v));
+      if (!(v > 0)) throw common::InputError(src, name, p.line, fmt::format("must be positive (got {})", v));
       return v * scale;
     };
     p.B_g = positive(1.0);
-    p.J = positive(units::A_per_mm2);
+    p.J = positive(common::units::A_per_mm2);
     p.l_m = positive(mm);
     p.l = positive(mm);
     p.r = positive(mm);
@@ -115,10 +115,10 @@ std::vector<ParetoCsvRow> read_pareto_csv(const std::filesystem::path& file) {
     p.R_A = next() * mm;
     p.L_A = next() * mm;
     const double sel = next();
-    if (sel != 0 && sel != 1) throw InputError(src, "selected", p.line, fmt::format("must be 0 or 1 (got {})", sel));
+    if (sel != 0 && sel != 1) throw common::InputError(src, "selected", p.line, fmt::format("must be 0 or 1 (got {})", sel));
     p.selected = sel == 1;
     if (p.selected && ++n_selected > 1)
-      throw InputError(src, "selected", p.line, "a second row is marked selected (exactly one or none may be)");
+      throw common::InputError(src, "selected", p.line, "a second row is marked selected (exactly one or none may be)");
     rows.push_back(p);
   }
   return rows;

@@ -18,7 +18,7 @@ double Zdt::front_f2(double f1) const {
   switch (which_) {
     case 1: return 1.0 - std::sqrt(f1);
     case 2: return 1.0 - f1 * f1;
-    default: return 1.0 - std::sqrt(f1) - f1 * std::sin(10.0 * constants::pi * f1);
+    default: return 1.0 - std::sqrt(f1) - f1 * std::sin(10.0 * common::constants::pi * f1);
   }
 }
 
@@ -33,7 +33,7 @@ double Zdt::evaluate(const double* x, double* f) const {
   switch (which_) {
     case 1: f[1] = g * (1.0 - std::sqrt(q)); break;
     case 2: f[1] = g * (1.0 - q * q); break;
-    default: f[1] = g * (1.0 - std::sqrt(q) - q * std::sin(10.0 * constants::pi * x[0])); break;
+    default: f[1] = g * (1.0 - std::sqrt(q) - q * std::sin(10.0 * common::constants::pi * x[0])); break;
   }
   return 0.0;
 }
@@ -116,7 +116,7 @@ std::vector<double> srn_reference_front(std::size_t samples) {
   };
   for (std::size_t i = 0; i < samples; ++i) {
     add(-2.5, lin(2.5, std::sqrt(225.0 - 6.25), i, samples));
-    const double t = lin(0.0, 2.0 * constants::pi, i, samples);
+    const double t = lin(0.0, 2.0 * common::constants::pi, i, samples);
     add(15.0 * std::cos(t), 15.0 * std::sin(t));
     const double x2 = lin(-20.0, 20.0, i, samples);
     add(3.0 * x2 - 10.0, x2);

@@ -18,7 +18,7 @@ namespace vca::design {
 
 namespace {
 
-using units::mm;
+using common::units::mm;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -183,7 +183,7 @@ std::vector<VerifyCandidate> pareto_candidates(const DesignSettings& s, const st
 std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const std::vector<VerifyCandidate>& candidates,
                                                 const VerifyOptions& o, const std::function<void(std::size_t)>& on_done) {
   std::vector<CandidateVerdict> out(candidates.size());
-  parallel_for(
+  common::parallel_for(
       candidates.size(),
       [&](std::size_t k) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -225,7 +225,7 @@ std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const s
           v.F_analytic = an.forward.F;
           v.B_g_analytic = an.B_g;
           v.P_fea = an.forward.P;
-          log::warn("verify {}: {}", cand.label, v.failure);
+          common::log::warn("verify {}: {}", cand.label, v.failure);
         }
         v.wall_s = since(t0);
         if (on_done) on_done(k);

@@ -18,8 +18,8 @@ namespace vca::design {
 
 namespace {
 
-using units::mm;
-constexpr double Apmm2 = units::A_per_mm2;
+using common::units::mm;
+constexpr double Apmm2 = common::units::A_per_mm2;
 
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : "nan"; }
 nlohmann::ordered_json jnum(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
@@ -59,7 +59,7 @@ std::string verification_csv_text(const std::vector<VerifyCandidate>& cands, con
        << ',' << num(v.sat_fraction_max) << ',' << quoted(v.sat_region) << ',' << num(v.sat_x / mm) << ','
        << num(v.B_avg_max_iron) << ',' << num(v.B_magnet_min) << ',' << num(v.demag_margin) << ',' << num(v.P_fea)
        << ',' << num(v.F_fea_over_analytic) << ',' << num(v.B_g_fea) << ',' << num(v.B_g_analytic) << ','
-       << num(v.F_analytic) << ',' << num(v.L_min / units::mH) << ',' << num(v.L_max / units::mH) << ','
+       << num(v.F_analytic) << ',' << num(v.L_min / common::units::mH) << ',' << num(v.L_max / common::units::mH) << ','
        << v.newton_iterations << ',' << v.status << ',' << num(v.wall_s) << '\n';
   }
   return os.str();
@@ -197,7 +197,7 @@ std::vector<unsigned char> verified_front_png(const std::vector<ParetoCsvRow>& f
   fig.height = 620;
   fig.require_font = false;
   const plot::RenderedFigure pic = plot::render(fig);
-  if (!pic.text) log::warn("verified_front.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
+  if (!pic.text) common::log::warn("verified_front.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
   return raster::encode_png(pic.image);
 }
 

@@ -18,7 +18,7 @@ void AmplifierParams::validate(const std::string& file) const {
       {"opamp_rail_V", opamp_rail}, {"power_rail_V", power_rail}, {"ideal_gain_A_per_V", ideal_gain}};
   for (const auto& [k, x] : v)
     if (!(x > 0) || !std::isfinite(x))
-      throw InputError(file, std::string("dynamics.amplifier.") + k, 0,
+      throw common::InputError(file, std::string("dynamics.amplifier.") + k, 0,
                        fmt::format("must be a positive number (got {})", x));
 }
 
@@ -35,7 +35,7 @@ std::complex<double> amplifier_transfer(const AmplifierParams& a, std::complex<d
 double amplifier_bandwidth_Hz(const AmplifierParams& a, double R, double L) {
   const double H0 = a.dc_gain();
   const double target = H0 / std::sqrt(2.0);
-  auto mag = [&](double f) { return std::abs(amplifier_transfer(a, {0.0, 2 * constants::pi * f}, R, L)); };
+  auto mag = [&](double f) { return std::abs(amplifier_transfer(a, {0.0, 2 * common::constants::pi * f}, R, L)); };
   double lo = 1.0, hi = 1.0;
   while (mag(hi) > target) {
     lo = hi;

@@ -24,9 +24,9 @@ double GaussianNoise::next() {
   const double u1 = (static_cast<double>(gen_() >> 11) + 1.0) * 0x1.0p-53;
   const double u2 = static_cast<double>(gen_() >> 11) * 0x1.0p-53;
   const double r = std::sqrt(-2.0 * std::log(u1));
-  spare_ = r * std::sin(2 * constants::pi * u2);
+  spare_ = r * std::sin(2 * common::constants::pi * u2);
   have_ = true;
-  return r * std::cos(2 * constants::pi * u2);
+  return r * std::cos(2 * common::constants::pi * u2);
 }
 
 }  // namespace vca::dynamics

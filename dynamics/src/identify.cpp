@@ -16,15 +16,15 @@ double IdentResult::omega_n() const { return std::sqrt(a0); }
 double IdentResult::zeta() const { return a1 / (2 * std::sqrt(a0)); }
 
 IdentData read_ident_data(const std::filesystem::path& file) {
-  const CsvTable csv = read_csv(file);
+  const common::CsvTable csv = common::read_csv(file);
   const std::string src = file.string();
   IdentData d{csv.values("t_s", src), csv.values("V_cmd_V", src), csv.values("x_mm", src)};
-  if (d.t.size() < 20) throw InputError(src, "t_s", 0, fmt::format("need at least 20 samples, got {}", d.t.size()));
+  if (d.t.size() < 20) throw common::InputError(src, "t_s", 0, fmt::format("need at least 20 samples, got {}", d.t.size()));
   const double Ts = (d.t.back() - d.t.front()) / static_cast<double>(d.t.size() - 1);
-  if (!(Ts > 0)) throw InputError(src, "t_s", 0, "time must increase");
+  if (!(Ts > 0)) throw common::InputError(src, "t_s", 0, "time must increase");
   for (std::size_t i = 1; i < d.t.size(); ++i)
     if (std::abs(d.t[i] - d.t[i - 1] - Ts) > 1e-6 * Ts + 1e-12)
-      throw InputError(src, "t_s", 0,
+      throw common::InputError(src, "t_s", 0,
                        fmt::format("samples must be uniformly spaced (step {} s at row {}, mean {} s)",
                                    d.t[i] - d.t[i - 1], i + 1, Ts));
   return d;
@@ -118,7 +118,7 @@ IdentResult identify_second_order(const IdentData& d) {
   try {
     opt.optimize(p, f);
   } catch (const std::exception& e) {
-    throw SolverError(fmt::format("identification: NLopt BOBYQA failed: {}", e.what()));
+    throw common::SolverError(fmt::format("identification: NLopt BOBYQA failed: {}", e.what()));
   }
   IdentResult r;
   const double wn = std::exp(p[0]), zeta = std::exp(p[1]);

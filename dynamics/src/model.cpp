@@ -47,7 +47,7 @@ double ActuatorModel::heat_flow(double T, double x) const {
     memo_h_ = convection_coefficient(p_.thermal, T, convection_memo_);
     memo_T_ = T;
   }
-  const double A = constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
+  const double A = common::constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
   return memo_h_ * A * (T - p_.thermal.T_inf);
 }
 
@@ -202,10 +202,10 @@ void ActuatorModel::jacobian(double t, const State& y, const State& f0,
     // h ~ |T - T_inf|^(1/6) has an infinite slope but (T - T_inf) dh/dT -> 0.
     double DT_dh = 0;
     const double h = convection_coefficient(p_.thermal, T, DT_dh);
-    const double A = constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
+    const double A = common::constants::pi * p_.thermal.D * std::max(0.0, x + p_.thermal.x_offset);
     const double DT = T - p_.thermal.T_inf;
     dq_dT = A * (h + DT_dh);
-    if (x + p_.thermal.x_offset > 0) dq_dx = h * constants::pi * p_.thermal.D * DT;
+    if (x + p_.thermal.x_offset > 0) dq_dx = h * common::constants::pi * p_.thermal.D * DT;
     J(idx::T, idx::I) = 2 * R * I / p_.thermal.C_T;
     J(idx::T, idx::T) = (dR * I * I - dq_dT) / p_.thermal.C_T;
     J(idx::T, idx::x) = -dq_dx / p_.thermal.C_T;

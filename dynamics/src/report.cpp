@@ -57,16 +57,16 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
   j["rise_time_s"] = opt(m.rise_time);
   j["overshoot_pct"] = opt(m.overshoot_pct);
   j["settling_time_s"] = opt(m.settling_time);
-  j["final_position_mm"] = m.final_value / units::mm;
-  j["steady_state_error_mm"] = p.ctrl.closed_loop ? json(m.steady_state_error / units::mm) : json(nullptr);
+  j["final_position_mm"] = m.final_value / common::units::mm;
+  j["steady_state_error_mm"] = p.ctrl.closed_loop ? json(m.steady_state_error / common::units::mm) : json(nullptr);
   j["peak_current_A"] = r.peak_current;
   j["peak_amplifier_voltage_V"] = r.peak_amplifier_voltage;
   j["peak_coil_voltage_V"] = r.peak_coil_voltage;
   double peak_cmd = 0;
   for (const auto& s : r.samples) peak_cmd = std::max(peak_cmd, std::abs(s.V_cmd));
   j["peak_command_V"] = peak_cmd;
-  j["final_temperature_C"] = r.final_state[idx::T] - units::celsius_offset;
-  j["max_temperature_C"] = r.max_temperature - units::celsius_offset;
+  j["final_temperature_C"] = r.final_state[idx::T] - common::units::celsius_offset;
+  j["max_temperature_C"] = r.max_temperature - common::units::celsius_offset;
   j["final_resistance_ohm"] = coil_resistance(p.thermal, r.final_state[idx::T]);
   const EnergyAccount& e = r.energy;
   // (T6.23): the paper's EMF leaves out L' v I, whose energy is W_rel; the consistent one does not.
@@ -89,12 +89,12 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
                      {"h_max_s", r.stats.h_max}};
   j["tables"] = {{"source", tables.source},
                  {"inductance_column", tables.L_column},
-                 {"x_min_mm", tables.x_lo() / units::mm},
-                 {"x_max_mm", tables.x_hi() / units::mm},
+                 {"x_min_mm", tables.x_lo() / common::units::mm},
+                 {"x_max_mm", tables.x_hi() / common::units::mm},
                  {"K_min_N_per_A", tables.K_of_x.min_value()},
                  {"K_max_N_per_A", tables.K_of_x.max_value()},
-                 {"L_min_mH", tables.L_of_x.min_value() / units::mH},
-                 {"L_max_mH", tables.L_of_x.max_value() / units::mH}};
+                 {"L_min_mH", tables.L_of_x.min_value() / common::units::mH},
+                 {"L_max_mH", tables.L_of_x.max_value() / common::units::mH}};
   if (p.amp.model == AmplifierModel::Circuit) {
     const double R = p.thermal.R0;
     j["amplifier"] = {
@@ -108,25 +108,25 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
   return j.dump(2) + "\n";
 }
 
-void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
+void write_simulation(common::OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
                       const SimResult& r, const std::string& prefix) {
-  CsvTable csv;
+  common::CsvTable csv;
   csv.columns = {"t_s",     "x_mm",     "v_m_per_s", "I_A",       "V_cmd_V",   "E_V",
                  "T_coil_C", "R_ohm",   "F_N",       "x_ref_mm",  "x_meas_mm", "V_amp_V",
                  "F_load_N", "K_N_per_A", "L_mH",    "at_stop"};
   csv.rows.reserve(r.samples.size());
   for (const auto& s : r.samples)
-    csv.rows.push_back({s.t, s.x / units::mm, s.v, s.I, s.V_cmd, s.E, s.T - units::celsius_offset,
-                        s.R, s.F, p.ctrl.closed_loop ? s.x_ref / units::mm : 0.0,
-                        s.x_meas / units::mm, s.V_o, s.F_E, s.K, s.L / units::mH,
+    csv.rows.push_back({s.t, s.x / common::units::mm, s.v, s.I, s.V_cmd, s.E, s.T - common::units::celsius_offset,
+                        s.R, s.F, p.ctrl.closed_loop ? s.x_ref / common::units::mm : 0.0,
+                        s.x_meas / common::units::mm, s.V_o, s.F_E, s.K, s.L / common::units::mH,
                         static_cast<double>(s.stop)});
-  out.write(prefix + "sim.csv", [&](std::ostream& o) { write_csv(o, csv); });
+  out.write(prefix + "sim.csv", [&](std::ostream& o) { common::write_csv(o, csv); });
   out.write_text(prefix + "sim.json", summary_json(p, tables, r));
 
   std::vector<double> t, x, xr, V, I, T;
   for (const auto& s : r.samples) {
-    t.push_back(s.t), x.push_back(s.x / units::mm), xr.push_back(s.x_ref / units::mm);
-    V.push_back(s.V_cmd), I.push_back(s.I), T.push_back(s.T - units::celsius_offset);
+    t.push_back(s.t), x.push_back(s.x / common::units::mm), xr.push_back(s.x_ref / common::units::mm);
+    V.push_back(s.V_cmd), I.push_back(s.I), T.push_back(s.T - common::units::celsius_offset);
   }
   const std::string loop = p.ctrl.closed_loop ? "closed loop" : "open loop";
   // One 1000 x 600 panel per quantity over time (no margin on the time axis).

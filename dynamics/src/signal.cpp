@@ -28,7 +28,7 @@ double Signal::operator()(double time) const {
       return rate >= 0 ? std::min(r, final) : std::max(r, final);
     }
     case SignalKind::Sine:
-      return tau < 0 ? offset : offset + amplitude * std::sin(2 * constants::pi * f0 * tau);
+      return tau < 0 ? offset : offset + amplitude * std::sin(2 * common::constants::pi * f0 * tau);
     case SignalKind::Chirp: {
       if (tau < 0) return offset;
       double phase;
@@ -36,7 +36,7 @@ double Signal::operator()(double time) const {
         phase = f0 * tau + (f1 - f0) * tau * tau / (2 * t_chirp);
       else
         phase = f0 * t_chirp + (f1 - f0) * t_chirp / 2 + f1 * (tau - t_chirp);
-      return offset + amplitude * std::sin(2 * constants::pi * phase);
+      return offset + amplitude * std::sin(2 * common::constants::pi * phase);
     }
     case SignalKind::Steps: {
       if (tau < 0) return initial;

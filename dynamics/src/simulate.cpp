@@ -95,12 +95,12 @@ class Integrator {
         h = std::isfinite(err) ? next_step(h, err, true) : 0.25 * h;
         rejected = true;
         if (h < h_floor)
-          throw SolverError(fmt::format(
+          throw common::SolverError(fmt::format(
               "time integration failed at t = {:.9g} s: step size {:.3g} s below the floor "
               "(error norm {:.3g}; x = {:.6g} mm, v = {:.6g} m/s, I = {:.6g} A, T = {:.6g} C, "
               "command {:.6g} V)",
-              t, h, err, y[idx::x] / units::mm, y[idx::v], y[idx::I],
-              y[idx::T] - units::celsius_offset, model_.command()));
+              t, h, err, y[idx::x] / common::units::mm, y[idx::v], y[idx::I],
+              y[idx::T] - common::units::celsius_offset, model_.command()));
       }
       const double h_taken = h;
       State y1 = stepper_.result();
@@ -135,7 +135,7 @@ class Integrator {
         y1 = yb;
         apply_event(t_new, y1);
         if (++events_here > 1000)
-          throw SolverError(fmt::format(
+          throw common::SolverError(fmt::format(
               "end-stop chattering at t = {:.9g} s: more than 1000 contact events in one sample "
               "interval (net force {:.6g} N)",
               t_new, model_.outputs(t_new, y1).F_net));
@@ -219,16 +219,16 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
   ActuatorModel model(p, tables);
   State y = model.initial_state();
   if (p.x0 < p.mech.x_min || p.x0 > p.mech.x_max)
-    throw InputError("", "dynamics.x0_mm", 0,
+    throw common::InputError("", "dynamics.x0_mm", 0,
                      fmt::format("initial position {} mm is outside the stops [{}, {}] mm",
-                                 p.x0 / units::mm, p.mech.x_min / units::mm, p.mech.x_max / units::mm));
+                                 p.x0 / common::units::mm, p.mech.x_min / common::units::mm, p.mech.x_max / common::units::mm));
   const double tol = 1e-9;
   if (tables.x_lo() > p.mech.x_min + tol || tables.x_hi() < p.mech.x_max - tol)
-    throw InputError(tables.source, "x_mm", 0,
+    throw common::InputError(tables.source, "x_mm", 0,
                      fmt::format("the table covers [{}, {}] mm but the stroke between the end stops "
                                  "is [{}, {}] mm: the table must cover the whole stroke",
-                                 tables.x_lo() / units::mm, tables.x_hi() / units::mm,
-                                 p.mech.x_min / units::mm, p.mech.x_max / units::mm));
+                                 tables.x_lo() / common::units::mm, tables.x_hi() / common::units::mm,
+                                 p.mech.x_min / common::units::mm, p.mech.x_max / common::units::mm));
   model.set_mode(initial_mode(model, y));
   res.max_temperature = y[idx::T];
   const State y_start = y;
@@ -258,7 +258,7 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
       // Sensor: noise, then the ADC of the 100 mm potentiometer (T6.19).
       if (cp.noise_sigma > 0) meas += cp.noise_sigma * noise.next();
       meas = cp.adc_bits > 0 ? quantize(meas, cp.adc_bits, 0.0, cp.adc_range) : meas;
-      const double u = ctrl.update((ref - meas) / units::mm);
+      const double u = ctrl.update((ref - meas) / common::units::mm);
       V = quantize(u, cp.dac_bits, -cp.dac_full_scale, cp.dac_full_scale);
       V = std::clamp(V, -cp.u_max, cp.u_max);
     } else {

@@ -17,7 +17,7 @@ ActuatorTables ActuatorTables::from_columns(std::string source, std::vector<doub
   ActuatorTables t;
   t.source = std::move(source);
   if (x_m.size() < 2)
-    throw InputError(t.source, "x_mm", 0, fmt::format("need at least 2 rows, got {}", x_m.size()));
+    throw common::InputError(t.source, "x_mm", 0, fmt::format("need at least 2 rows, got {}", x_m.size()));
   // Data rows start on line 2 when the file has no comment lines; read_tables passes exact lines.
   t.x = std::move(x_m);
   t.K = std::move(K_N_per_A);
@@ -59,7 +59,7 @@ std::vector<int> data_lines(const std::filesystem::path& file) {
 
 ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kind) {
   const std::string src = file.string();
-  const CsvTable csv = read_csv(file);
+  const common::CsvTable csv = common::read_csv(file);
   const std::vector<int> lines = data_lines(file);
   auto line_of = [&](std::size_t i) { return i < lines.size() ? lines[i] : 0; };
 
@@ -73,7 +73,7 @@ ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kin
       else if (csv.column("L_app_mH") >= 0)
         L_col = "L_app_mH";
       else
-        throw InputError(src, "L_inc_mH", 1,
+        throw common::InputError(src, "L_inc_mH", 1,
                          "required column is missing (need L_inc_mH or L_app_mH)");
       break;
   }
@@ -81,18 +81,18 @@ ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kin
   const auto K = csv.values("K_N_per_A", src);
   const auto L_mH = csv.values(L_col, src);
   if (x_mm.size() < 2)
-    throw InputError(src, "x_mm", line_of(0), fmt::format("need at least 2 data rows, got {}", x_mm.size()));
+    throw common::InputError(src, "x_mm", line_of(0), fmt::format("need at least 2 data rows, got {}", x_mm.size()));
   std::vector<double> x(x_mm.size()), L(x_mm.size());
   for (std::size_t i = 0; i < x_mm.size(); ++i) {
     if (i > 0 && !(x_mm[i] > x_mm[i - 1]))
-      throw InputError(src, "x_mm", line_of(i),
+      throw common::InputError(src, "x_mm", line_of(i),
                        fmt::format("x must be strictly increasing ({} mm after {} mm)", x_mm[i],
                                    x_mm[i - 1]));
     if (!(L_mH[i] > 0))
-      throw InputError(src, L_col, line_of(i),
+      throw common::InputError(src, L_col, line_of(i),
                        fmt::format("inductance must be positive (got {} mH)", L_mH[i]));
-    x[i] = x_mm[i] * units::mm;
-    L[i] = L_mH[i] * units::mH;
+    x[i] = x_mm[i] * common::units::mm;
+    L[i] = L_mH[i] * common::units::mH;
   }
   return ActuatorTables::from_columns(src, std::move(x), K, std::move(L), L_col);
 }

@@ -26,7 +26,7 @@ const std::array<AirRow, 6>& air_table() {
 AirProperties air_properties(double T_K) {
   const auto& t = air_table();
   if (!(T_K >= t.front().T_K && T_K <= t.back().T_K))
-    throw SolverError(fmt::format(
+    throw common::SolverError(fmt::format(
         "film temperature {:.1f} K ({:.1f} C) is outside the air-property table ({}-{} K): the "
         "coil is far hotter (or colder) than the model's data cover",
         T_K, T_K - 273.15, t.front().T_K, t.back().T_K));
@@ -54,7 +54,7 @@ double convection_coefficient(const ThermalParams& p, double T_c) {
   const double T_f = 0.5 * (T_c + p.T_inf);
   const AirProperties air = air_properties(T_f);
   const double beta = 1.0 / T_f;
-  const double Ra = constants::g_n * beta * std::abs(T_c - p.T_inf) * p.D * p.D * p.D /
+  const double Ra = common::constants::g_n * beta * std::abs(T_c - p.T_inf) * p.D * p.D * p.D /
                     (air.alpha * air.nu);
   return air.k / p.D * churchill_chu_nusselt(Ra, air.Pr);
 }
@@ -75,7 +75,7 @@ double convection_coefficient(const ThermalParams& p, double T_c, double& DT_dh_
   const double dal = (t[i + 1].alpha_m2_s - t[i].alpha_m2_s) / dTr, dPr = (t[i + 1].Pr - t[i].Pr) / dTr;
   const double beta = 1.0 / T_f;
   const double DT = T_c - p.T_inf;
-  const double Ra = constants::g_n * beta * std::abs(DT) * p.D * p.D * p.D / (air.alpha * air.nu);
+  const double Ra = common::constants::g_n * beta * std::abs(DT) * p.D * p.D * p.D / (air.alpha * air.nu);
   // churchill_chu_nusselt(Ra, Pr), written out to keep its intermediate values (same operations).
   const double a = std::pow(0.559 / air.Pr, 9.0 / 16.0);
   const double den = std::pow(1.0 + a, 8.0 / 27.0);
@@ -120,7 +120,7 @@ double convection_coefficient(const ThermalParams& p, double T_c, ConvectionMemo
   const double T_f = 0.5 * (T_c + p.T_inf);
   const AirProperties air = air_properties(T_f);
   const double beta = 1.0 / T_f;
-  const double Ra = constants::g_n * beta * std::abs(T_c - p.T_inf) * p.D * p.D * p.D /
+  const double Ra = common::constants::g_n * beta * std::abs(T_c - p.T_inf) * p.D * p.D * p.D /
                     (air.alpha * air.nu);
   const double s = 0.6 + 0.387 * memo.root(Ra) / memo.den(air.Pr);
   return air.k / p.D * (s * s);
@@ -129,7 +129,7 @@ double convection_coefficient(const ThermalParams& p, double T_c, ConvectionMemo
 // (33) corrected: the exposed lateral area pi D x of the coil, not the printed pi D^2 x / 4
 // (a volume). docs/theory.md (T6.14).
 double convective_heat(const ThermalParams& p, double T_c, double x) {
-  const double A = constants::pi * p.D * std::max(0.0, x + p.x_offset);
+  const double A = common::constants::pi * p.D * std::max(0.0, x + p.x_offset);
   if (A == 0.0) return 0.0;
   return convection_coefficient(p, T_c) * A * (T_c - p.T_inf);
 }

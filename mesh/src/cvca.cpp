@@ -11,15 +11,15 @@ namespace vca::mesh {
 
 void check_in_stroke(double x, double s, const std::string& file, const std::string& key) {
   if (!std::isfinite(x))
-    throw InputError(file, key, 0, fmt::format("coil position {} is not a finite number of mm", x / units::mm));
+    throw common::InputError(file, key, 0, fmt::format("coil position {} is not a finite number of mm", x / common::units::mm));
   if (x < -1e-12 || x > s * (1 + 1e-12))
-    throw InputError(file, key, 0,
-                     fmt::format("coil position {} mm lies outside the stroke [0, {}] mm", x / units::mm, s / units::mm));
+    throw common::InputError(file, key, 0,
+                     fmt::format("coil position {} mm lies outside the stroke [0, {}] mm", x / common::units::mm, s / common::units::mm));
 }
 
 void CvcaParams::validate(const std::string& file) const {
   auto need_pos = [&](double v, const char* key) {
-    if (!(v > 0)) throw InputError(file, fmt::format("cvca.{}", key), 0, fmt::format("must be positive (got {})", v / units::mm));
+    if (!(v > 0)) throw common::InputError(file, fmt::format("cvca.{}", key), 0, fmt::format("must be positive (got {})", v / common::units::mm));
   };
   need_pos(r, "r_mm");
   need_pos(g, "g_mm");
@@ -30,27 +30,27 @@ void CvcaParams::validate(const std::string& file) const {
   need_pos(x1, "x1_mm");
   need_pos(x2, "x2_mm");
   need_pos(x3, "x3_mm");
-  if (c < 0) throw InputError(file, "cvca.c_mm", 0, "must not be negative");
-  if (!(N > 0)) throw InputError(file, "cvca.N", 0, "must be positive");
+  if (c < 0) throw common::InputError(file, "cvca.c_mm", 0, "must not be negative");
+  if (!(N > 0)) throw common::InputError(file, "cvca.N", 0, "must be positive");
   // Paper constraint g7: 0 < r_m <= r.
   if (r_m > r * (1 + 1e-12))
-    throw InputError(file, "cvca.r_m_mm", 0,
+    throw common::InputError(file, "cvca.r_m_mm", 0,
                      fmt::format("magnet radius {} mm exceeds the core radius r = {} mm (paper g7: r_m <= r)",
-                                 r_m / units::mm, r / units::mm));
+                                 r_m / common::units::mm, r / common::units::mm));
   // Paper constraint g8: g - c > 0 (the coil has a thickness).
   if (!(g - c > 0))
-    throw InputError(file, "cvca.c_mm", 0,
+    throw common::InputError(file, "cvca.c_mm", 0,
                      fmt::format("clearance c = {} mm leaves no coil in the gap g = {} mm (paper g8: g - c > 0)",
-                                 c / units::mm, g / units::mm));
+                                 c / common::units::mm, g / common::units::mm));
   if (c_in < 0 || c_in > c)
-    throw InputError(file, "cvca.c_in_mm", 0, fmt::format("must lie in [0, c] = [0, {}] mm", c / units::mm));
+    throw common::InputError(file, "cvca.c_in_mm", 0, fmt::format("must lie in [0, c] = [0, {}] mm", c / common::units::mm));
   // The coil (length l + s) must fit between the bottom plate and the pole face at x = 0.
   if (x3 + l_m < s * (1 - 1e-12))
-    throw InputError(file, "cvca.s_mm", 0,
+    throw common::InputError(file, "cvca.s_mm", 0,
                      fmt::format("stroke s = {} mm exceeds x3 + l_m = {} mm: the coil would hit the bottom plate at x = 0",
-                                 s / units::mm, (x3 + l_m) / units::mm));
+                                 s / common::units::mm, (x3 + l_m) / common::units::mm));
   check_in_stroke(x, s, file, "cvca.x_mm");
-  if (current_given && !(std::abs(I) >= 0)) throw InputError(file, "cvca.I_A", 0, "must be a number");
+  if (current_given && !(std::abs(I) >= 0)) throw common::InputError(file, "cvca.I_A", 0, "must be a number");
 }
 
 // Regions of paper_cvca.md, "Regions". Magnet along +z by default; coil moves with x.

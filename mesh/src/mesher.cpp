@@ -203,7 +203,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
   const double tol = 1e-9 * diag;  // vertex merge tolerance, relative to the model size
   const MeshControls& mc = pb.mesh;
   if (!(mc.size > 0) || !(mc.max_size > 0))
-    throw InputError(pb.name, "mesh.size_mm", 0, "mesh size not set (load the problem through load_case)");
+    throw common::InputError(pb.name, "mesh.size_mm", 0, "mesh size not set (load the problem through load_case)");
   const double max_seg = mc.max_segment_deg * std::numbers::pi / 180;
 
   // --- 1. Planar straight-line graph.
@@ -222,7 +222,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
   if (bc.shape == DomainShape::Semicircle) {
     zc = bc.center_z.value_or(0.5 * (model.z0 + model.z1));
     R_outer = bc.kind == BoundaryKind::Open ? bc.radius * bc.shell_ratio : bc.radius;
-    if (!(R_outer > 0)) throw InputError(pb.name, "boundary.radius_mm", 0, "domain radius not set");
+    if (!(R_outer > 0)) throw common::InputError(pb.name, "boundary.radius_mm", 0, "domain radius not set");
     const auto arc = half_circle(zc, R_outer, max_seg);
     add_polyline(arc, false);
     if (bc.kind == BoundaryKind::Open) {
@@ -292,7 +292,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
     for (std::size_t k = 0; k < pb.regions.size(); ++k) {
       if (!boxes[k].contains(c) || !pb.regions[k].boundary.contains(c)) continue;
       if (region >= 0)
-        throw InputError(pb.name, fmt::format("region '{}'", pb.regions[k].name), 0,
+        throw common::InputError(pb.name, fmt::format("region '{}'", pb.regions[k].name), 0,
                          fmt::format("overlaps region '{}'", pb.regions[static_cast<std::size_t>(region)].name));
       region = static_cast<int>(k);
     }
@@ -316,7 +316,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
     if (std::abs(p.x()) <= tol) p.x() = 0.0;
   for (std::size_t t = 0; t < m.tri.size(); ++t)
     if (!(m.area(t) > 0))
-      throw SolverError(fmt::format("mesher produced an inverted or degenerate triangle {} (area {:.3g} m^2)", t, m.area(t)));
+      throw common::SolverError(fmt::format("mesher produced an inverted or degenerate triangle {} (area {:.3g} m^2)", t, m.area(t)));
 
   if (mc.order == 2) make_order2(m);
   if (stats) {
@@ -326,7 +326,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
     stats->min_angle_deg = min_angle_deg(m);
     stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   }
-  log::debug("mesh: {} triangles, {} nodes", m.tri.size(), m.nodes.size());
+  common::log::debug("mesh: {} triangles, {} nodes", m.tri.size(), m.nodes.size());
   return m;
 }
 

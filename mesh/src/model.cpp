@@ -13,7 +13,7 @@ namespace vca::mesh {
 
 namespace {
 
-using units::mm;
+using common::units::mm;
 
 /// Automatic domain: the semicircle centre and radius (or the box) are fixed once from the
 /// model's extent over the whole sweep, so that every position uses the same domain.
@@ -25,7 +25,7 @@ void complete_boundary(BoundarySpec& b, const Box& model, const std::string& fil
     const double needed = far;
     if (b.radius == 0) b.radius = b.padding_factor * needed;
     if (b.radius < needed * (1 + 1e-9))
-      throw InputError(file, "boundary.radius_mm", 0,
+      throw common::InputError(file, "boundary.radius_mm", 0,
                        fmt::format("the domain (radius {} mm about z = {} mm) does not enclose the model "
                                    "(needs more than {:.6g} mm): a region or coil lies outside the domain",
                                    b.radius / mm, zc / mm, needed / mm));
@@ -36,7 +36,7 @@ void complete_boundary(BoundarySpec& b, const Box& model, const std::string& fil
     }
     const Box& d = *b.box;
     if (model.r1 > d.r1 || model.z0 < d.z0 || model.z1 > d.z1)
-      throw InputError(file, "boundary.box_mm", 0, "a region or coil lies outside the domain box");
+      throw common::InputError(file, "boundary.box_mm", 0, "a region or coil lies outside the domain box");
   }
 }
 
@@ -110,7 +110,7 @@ Problem Model::problem_at(double x, CoilModel model) const {
 void Model::check_position(double x, const std::string& key) const {
   if (cvca) check_in_stroke(x, cvca->s, source, key);
   else if (!std::isfinite(x))
-    throw InputError(source, key, 0, fmt::format("coil position {} is not a finite number of mm", x / units::mm));
+    throw common::InputError(source, key, 0, fmt::format("coil position {} is not a finite number of mm", x / common::units::mm));
 }
 
 }  // namespace vca::mesh

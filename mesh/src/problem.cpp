@@ -34,39 +34,39 @@ Box Problem::model_box() const {
 }
 
 void Problem::finalise(const std::string& file) {
-  if (regions.empty()) throw InputError(file, "region", 0, "the problem has no regions");
+  if (regions.empty()) throw common::InputError(file, "region", 0, "the problem has no regions");
   check_region_geometry(*this, file);
   for (std::size_t i = 0; i < regions.size(); ++i) {
     const Region& r = regions[i];
     const std::string key = fmt::format("region '{}'", r.name);
     if (!materials.count(r.material))
-      throw InputError(file, key, 0, fmt::format("unknown material '{}'", r.material));
-    if (r.boundary.vertices.size() < 3) throw InputError(file, key, 0, "polygon has fewer than 3 vertices");
-    if (r.boundary.signed_area() <= 0) throw InputError(file, key, 0, "polygon is not counter-clockwise or has zero area");
+      throw common::InputError(file, key, 0, fmt::format("unknown material '{}'", r.material));
+    if (r.boundary.vertices.size() < 3) throw common::InputError(file, key, 0, "polygon has fewer than 3 vertices");
+    if (r.boundary.signed_area() <= 0) throw common::InputError(file, key, 0, "polygon is not counter-clockwise or has zero area");
     for (const auto& v : r.boundary.vertices)
       if (v.x() < -1e-12)
-        throw InputError(file, key, 0, fmt::format("vertex at r = {} mm lies left of the axis (r < 0)", v.x() * 1e3));
+        throw common::InputError(file, key, 0, fmt::format("vertex at r = {} mm lies left of the axis (r < 0)", v.x() * 1e3));
     for (std::size_t j = 0; j < i; ++j)
-      if (regions[j].name == r.name) throw InputError(file, key, 0, "duplicate region name");
+      if (regions[j].name == r.name) throw common::InputError(file, key, 0, "duplicate region name");
   }
   if (!materials.count(background_material))
-    throw InputError(file, "background_material", 0, fmt::format("unknown material '{}'", background_material));
+    throw common::InputError(file, "background_material", 0, fmt::format("unknown material '{}'", background_material));
   for (auto& c : coils) {
     const std::string key = fmt::format("coil '{}'", c.name);
     if (c.region < 0 || c.region >= static_cast<int>(regions.size()))
-      throw InputError(file, key, 0, "coil refers to no region");
-    if (!(c.turns > 0)) throw InputError(file, key, 0, "turns must be positive");
+      throw common::InputError(file, key, 0, "coil refers to no region");
+    if (!(c.turns > 0)) throw common::InputError(file, key, 0, "turns must be positive");
     const Region& r = regions[static_cast<std::size_t>(c.region)];
     if (materials.at(r.material).is_magnetic() || materials.at(r.material).kind == MaterialKind::PermanentMagnet)
-      throw InputError(file, key, 0,
+      throw common::InputError(file, key, 0,
                        fmt::format("coil region '{}' has magnetic material '{}'; coils must be non-magnetic", r.name, r.material));
     if (c.window) {
       const Box rb = r.boundary.bounding_box();
       const double tol = 1e-9 * std::max(rb.r1 - rb.r0, rb.z1 - rb.z0);
       if (!(c.window->r1 > c.window->r0 && c.window->z1 > c.window->z0))
-        throw InputError(file, key, 0, "coil window is empty");
+        throw common::InputError(file, key, 0, "coil window is empty");
       if (!rb.contains({c.window->r0, c.window->z0}, tol) || !rb.contains({c.window->r1, c.window->z1}, tol))
-        throw InputError(file, key, 0, fmt::format("coil window lies outside its band region '{}'", r.name));
+        throw common::InputError(file, key, 0, fmt::format("coil window lies outside its band region '{}'", r.name));
       c.area = c.window->area();
     } else {
       c.area = r.boundary.signed_area();
@@ -74,10 +74,10 @@ void Problem::finalise(const std::string& file) {
   }
   for (const auto& m : magnets) {
     if (m.region < 0 || m.region >= static_cast<int>(regions.size()))
-      throw InputError(file, "magnet", 0, "magnet refers to no region");
+      throw common::InputError(file, "magnet", 0, "magnet refers to no region");
     const Region& r = regions[static_cast<std::size_t>(m.region)];
     if (materials.at(r.material).kind != MaterialKind::PermanentMagnet)
-      throw InputError(file, fmt::format("magnet '{}'", r.name), 0,
+      throw common::InputError(file, fmt::format("magnet '{}'", r.name), 0,
                        fmt::format("material '{}' is not a permanent magnet", r.material));
   }
   for (const auto& [name, mat] : materials) {
@@ -87,7 +87,7 @@ void Problem::finalise(const std::string& file) {
       for (const auto& m : magnets) used_as_magnet |= regions[static_cast<std::size_t>(m.region)].material == mat.name;
       for (std::size_t i = 0; i < regions.size(); ++i)
         if (regions[i].material == mat.name && !used_as_magnet)
-          throw InputError(file, fmt::format("region '{}'", regions[i].name), 0,
+          throw common::InputError(file, fmt::format("region '{}'", regions[i].name), 0,
                            fmt::format("region of magnet material '{}' has no [[magnet]] entry (direction)", mat.name));
     }
   }

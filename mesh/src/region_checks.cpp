@@ -55,12 +55,12 @@ void check_region_geometry(const Problem& pb, const std::string& file) {
     const std::string key = fmt::format("region '{}'", reg.name);
     for (std::size_t i = 0; i < n; ++i)
       if ((v[(i + 1) % n] - v[i]).norm() < eps)
-        throw InputError(file, key, 0, fmt::format("repeated vertex {} (zero-length edge)", i + 1));
+        throw common::InputError(file, key, 0, fmt::format("repeated vertex {} (zero-length edge)", i + 1));
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
         if (proper_crossing(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps))
-          throw InputError(file, key, 0,
+          throw common::InputError(file, key, 0,
                            fmt::format("polygon is self-intersecting (edges {} and {} cross)", i + 1, j + 1));
       }
   }
@@ -70,7 +70,7 @@ void check_region_geometry(const Problem& pb, const std::string& file) {
       const Polygon& Q = pb.regions[j].boundary;
       if (!boxes_overlap(P.bounding_box(), Q.bounding_box(), eps)) continue;
       auto overlap = [&] {
-        throw InputError(file, fmt::format("region '{}'", pb.regions[j].name), 0,
+        throw common::InputError(file, fmt::format("region '{}'", pb.regions[j].name), 0,
                          fmt::format("overlaps region '{}' (regions must not share interior area)",
                                      pb.regions[i].name));
       };

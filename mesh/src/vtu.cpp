@@ -36,7 +36,7 @@ void write_vtu(std::ostream& out, const TriMesh& mesh, const std::vector<VtuFiel
   out << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", np, nc);
   out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   // Coordinates in millimetres: r -> x, z -> y (ParaView shows the r-z half plane as users draw it).
-  for (const auto& p : mesh.nodes) out << fmt::format("{:.9g} {:.9g} 0\n", p.x() / units::mm, p.y() / units::mm);
+  for (const auto& p : mesh.nodes) out << fmt::format("{:.9g} {:.9g} 0\n", p.x() / common::units::mm, p.y() / common::units::mm);
   out << "        </DataArray>\n      </Points>\n      <Cells>\n";
   out << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t t = 0; t < nc; ++t) {

@@ -55,7 +55,7 @@ FieldSampler::FieldSampler(const mesh::TriMesh& mesh, const std::vector<int>& re
     const double cells = (r1 - r0) * (z1 - z0) / (delta * delta);
     if (cells > static_cast<double>(max_cells)) {
       L.delta = delta * std::sqrt(cells / static_cast<double>(max_cells));
-      log::warn("sampling region '{}' with spacing {:.4g} mm instead of {:.4g} mm (more than {} lattice cells)",
+      common::log::warn("sampling region '{}' with spacing {:.4g} mm instead of {:.4g} mm (more than {} lattice cells)",
                 mesh.regions[static_cast<std::size_t>(reg)].name, L.delta * 1e3, delta * 1e3, max_cells);
     }
     L.ni = std::max(1, static_cast<int>(std::ceil((r1 - r0) / L.delta - 1e-9)));

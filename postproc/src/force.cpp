@@ -15,7 +15,7 @@
 
 namespace vca::postproc {
 
-using constants::nu0;
+using common::constants::nu0;
 
 std::vector<char> covered_elements(const mesh::TriMesh& mesh, const solver::CoilQuadrature& q) {
   std::vector<char> out(mesh.num_triangles(), 0);

@@ -133,7 +133,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       for (std::size_t i = 0; i < L.samples.size(); ++i) {
         const std::size_t s = L.samples[i];
         Babs[i] = B[s].norm();
-        const double dV = 2 * constants::pi * sampler_.point(s).x() * L.delta * L.delta;
+        const double dV = 2 * common::constants::pi * sampler_.point(s).x() * L.delta * L.delta;
         vol += dV;
         mean += dV * Babs[i];
         if (Babs[i] > ir.B_knee_T) above += dV;
@@ -147,7 +147,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       double above_avg = 0;
       for (std::size_t i = 0; i < avg.size(); ++i) {
         if (avg[i] > ir.B_avg_max_T) ir.B_avg_max_T = avg[i], ir.B_avg_max_at = sampler_.point(L.samples[i]);
-        if (avg[i] > ir.B_knee_T) above_avg += 2 * constants::pi * sampler_.point(L.samples[i]).x() * L.delta * L.delta;
+        if (avg[i] > ir.B_knee_T) above_avg += 2 * common::constants::pi * sampler_.point(L.samples[i]).x() * L.delta * L.delta;
       }
       // (T3.16)
       ir.fraction_avg_above_knee = above_avg / vol;
@@ -173,7 +173,7 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
         Br[i] = B[s][0];
         Bz[i] = B[s][1];
         Bd[i] = B[s].dot(mr.direction);
-        const double dV = 2 * constants::pi * sampler_.point(s).x() * L.delta * L.delta;
+        const double dV = 2 * common::constants::pi * sampler_.point(s).x() * L.delta * L.delta;
         vol += dV;
         mean += dV * Bd[i];
       }

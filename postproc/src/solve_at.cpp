@@ -32,11 +32,11 @@ bool any_region_moves(const mesh::Model& m) {
 
 std::size_t driven_coil(const mesh::Model& c, const PostprocOptions& po) {
   const auto& coils = c.base.coils;
-  if (coils.empty()) throw InputError(c.source, "coil", 0, "the case has no coil: nothing to sweep");
+  if (coils.empty()) throw common::InputError(c.source, "coil", 0, "the case has no coil: nothing to sweep");
   if (!po.coil.empty()) {
     for (std::size_t k = 0; k < coils.size(); ++k)
       if (coils[k].name == po.coil) return k;
-    throw InputError(c.source, "postproc.coil", 0, fmt::format("no coil named '{}'", po.coil));
+    throw common::InputError(c.source, "postproc.coil", 0, fmt::format("no coil named '{}'", po.coil));
   }
   if (c.cvca) return 0;
   for (std::size_t k = 0; k < coils.size(); ++k)
@@ -82,9 +82,9 @@ ZeroCurrentField zero_current_field(const PositionSetup& s, double x_mesh, const
   try {
     z.solution = z.solver->solve();
     z.status = solve_status(z.solution);
-  } catch (const InputError&) {
+  } catch (const common::InputError&) {
     throw;
-  } catch (const SolverError& e) {
+  } catch (const common::SolverError& e) {
     if (so.newton.error_on_nonconvergence) throw;
     z.solution.converged = false;
     z.solution.breakdown = true;
@@ -120,14 +120,14 @@ SolveAt solve_at(const mesh::Model& model, double x, const SolveAtOptions& optio
   if (!options.throw_on_failure) so.newton.error_on_nonconvergence = false;
   const auto failed = [&](int status, const std::string& reason) {
     r.row = failed_row(x, r.row.I, status, reason);
-    log::warn("solve at x = {:.6g} mm: {}", x / units::mm, reason.substr(0, reason.find('\n')));
+    common::log::warn("solve at x = {:.6g} mm: {}", x / common::units::mm, reason.substr(0, reason.find('\n')));
   };
   const auto solve = [&](solver::MagnetostaticSolver& sv, const solver::Solution* start, solver::Solution& out) -> int {
     try {
       out = sv.solve(start);
-    } catch (const InputError&) {
+    } catch (const common::InputError&) {
       throw;
-    } catch (const SolverError& e) {
+    } catch (const common::SolverError& e) {
       if (options.throw_on_failure) throw;
       out.converged = false;
       out.breakdown = true;

@@ -75,7 +75,7 @@ class WorkerPool {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-std::string where(double x, double I) { return fmt::format("sweep at x = {:.6g} mm, I = {:.6g} A", x / units::mm, I); }
+std::string where(double x, double I) { return fmt::format("sweep at x = {:.6g} mm, I = {:.6g} A", x / common::units::mm, I); }
 
 }  // namespace
 
@@ -97,7 +97,7 @@ SweepRow evaluate_row(solver::MagnetostaticSolver& sv, const solver::Solution& s
   // (whose exact value, the force on a current-free air-like body, is zero).
   auto t0 = Clock::now();
   const StressWeight wgt = stress_weight(m, covered_elements(m, q), free_air, po.stress_band);
-  if (!wgt.valid) log::debug("stress tensor: {}", wgt.reason);
+  if (!wgt.valid) common::log::debug("stress tensor: {}", wgt.reason);
   row.F_stress_raw = stress_tensor_force_z(m, sv.geometry(), wgt, s.A);
   row.F_stress = row.F_stress_raw - stress_tensor_force_z(m, sv.geometry(), wgt, A_zero);
   if (timings) timings->stress += since(t0);
@@ -142,16 +142,16 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   const std::string& file = c.source;
 
   res.x = options.x;
-  if (res.x.empty()) throw InputError(file, "sweep", 0, "no positions to sweep");
+  if (res.x.empty()) throw common::InputError(file, "sweep", 0, "no positions to sweep");
   for (std::size_t i = 1; i < res.x.size(); ++i)
     if (!(res.x[i] > res.x[i - 1]))
-      throw InputError(file, "sweep.x_mm", 0,
-                       fmt::format("positions must be strictly increasing ({} mm after {} mm)", res.x[i] / units::mm,
-                                   res.x[i - 1] / units::mm));
+      throw common::InputError(file, "sweep.x_mm", 0,
+                       fmt::format("positions must be strictly increasing ({} mm after {} mm)", res.x[i] / common::units::mm,
+                                   res.x[i - 1] / common::units::mm));
   for (double x : res.x) c.check_position(x, "sweep");
   for (const auto& r : c.base.regions)
     if (r.moves)
-      throw InputError(file, fmt::format("region '{}'", r.name), 0,
+      throw common::InputError(file, fmt::format("region '{}'", r.name), 0,
                        "vca sweep needs one fixed mesh: regions may not move (give the driven coil a window_mm "
                        "inside a band region and set moves = true on the coil)");
 
@@ -162,13 +162,13 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   res.coil_sign = setup.sign;
   res.coil_model = c.cvca ? "band" : (coil0.window ? "window" : "region");
   if (!c.cvca && res.x.size() > 1 && !(coil0.moves && coil0.window))
-    throw InputError(file, fmt::format("coil '{}'", coil0.name), 0,
+    throw common::InputError(file, fmt::format("coil '{}'", coil0.name), 0,
                      "several sweep positions but the driven coil does not move (needs window_mm and moves = true)");
 
   if (!options.currents.empty()) res.currents = options.currents;
   else res.currents = {c.cvca ? c.cvca->current() : coil0.current};
 
-  const unsigned threads_req = options.threads ? options.threads : (po.threads ? po.threads : default_thread_count());
+  const unsigned threads_req = options.threads ? options.threads : (po.threads ? po.threads : common::default_thread_count());
   // One solve per core: OpenBLAS threads would oversubscribe the cores and make supernodal
   // factors depend on the thread split; the default simplicial factorisation uses no BLAS.
   solver::set_blas_threads(1);
@@ -200,7 +200,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
 
   // --- psi_magnet(x) and its exact derivative (T3.7), (T3.8) on the zero-current field.
   std::vector<double> psi_m(nx), kB_exact(nx);
-  parallel_for(
+  common::parallel_for(
       nx, [&](std::size_t i) { std::tie(psi_m[i], kB_exact[i]) = magnet_linkage(m, setup, res.x[i], sol0.A); },
       threads_req);
 
@@ -217,7 +217,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   solver::SolverOptions worker_options = res.solver_options;
   worker_options.newton.error_on_nonconvergence = false;
   WorkerPool pool(p0, m, worker_options);
-  Progress progress(fmt::format("sweep {} x {}", nx, nI), options.progress ? nx * nI : 0);
+  common::Progress progress(fmt::format("sweep {} x {}", nx, nI), options.progress ? nx * nI : 0);
 
   const auto run_block = [&](std::size_t job) {
     const std::size_t k = job / nblocks, b = job % nblocks;
@@ -251,9 +251,9 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       } else {
         try {
           s = sv.solve(start);
-        } catch (const InputError&) {
+        } catch (const common::InputError&) {
           throw;
-        } catch (const SolverError& e) {
+        } catch (const common::SolverError& e) {
           s.converged = false;
           s.breakdown = true;
           s.reason = e.what();
@@ -266,7 +266,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
         row.newton_iterations = static_cast<int>(s.history.size());
         row.psi_magnet = psi_m[i];  // from the zero-current field, valid
         row.kB_exact = kB_exact[i];
-        log::warn("{}: {} (row marked, the sweep goes on)", where(x, I), first_line(s.reason));
+        common::log::warn("{}: {} (row marked, the sweep goes on)", where(x, I), first_line(s.reason));
         progress.tick();
         continue;
       }
@@ -297,7 +297,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       progress.tick();
     }
   };
-  parallel_for(nblocks * nI, run_block, threads_req);
+  common::parallel_for(nblocks * nI, run_block, threads_req);
   progress.done();
   res.threads = std::min<unsigned>(threads_req, static_cast<unsigned>(nblocks * nI));
 
@@ -316,7 +316,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   }
   for (const auto& row : res.rows)
     if (std::isnan(row.F_stress)) {
-      log::warn("stress tensor not available (F_stress_N = nan): the driven coil is not surrounded by air");
+      common::log::warn("stress tensor not available (F_stress_N = nan): the driven coil is not surrounded by air");
       break;
     }
   for (const auto& w : pool.all()) {

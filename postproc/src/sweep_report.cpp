@@ -15,7 +15,7 @@ namespace vca::postproc {
 
 namespace {
 
-using units::mm;
+using common::units::mm;
 
 const std::vector<std::string> columns = {
     "x_mm",           "I_A",          "F_lorentz_N",       "F_stress_N",       "F_virtual_N",
@@ -32,8 +32,8 @@ std::vector<double> row_values(const SweepRow& r) {
           r.F_virtual,
           r.K,
           r.psi,
-          r.L_inc / units::mH,
-          r.L_app / units::mH,
+          r.L_inc / common::units::mH,
+          r.L_app / common::units::mH,
           r.kB,
           r.sat.B_max_iron_T,
           r.sat.B_avg_max_iron_T,
@@ -44,7 +44,7 @@ std::vector<double> row_values(const SweepRow& r) {
           r.energy,
           static_cast<double>(r.newton_iterations),
           r.sat.Bm_min_T,
-          r.sat.Hm_min_A_per_m / units::kA_per_m,
+          r.sat.Hm_min_A_per_m / common::units::kA_per_m,
           r.sat.demag_ok ? 1.0 : 0.0,
           r.F_stress_raw,
           r.ok() ? (r.sat.saturated ? 1.0 : 0.0) : std::numeric_limits<double>::quiet_NaN(),
@@ -74,15 +74,15 @@ struct Range {
 
 }  // namespace
 
-CsvTable sweep_table(const SweepResult& r) {
-  CsvTable t;
+common::CsvTable sweep_table(const SweepResult& r) {
+  common::CsvTable t;
   t.columns = columns;
   for (const auto& row : r.rows) t.rows.push_back(row_values(row));
   return t;
 }
 
-CsvTable sweep_table(const SweepResult& r, std::size_t k) {
-  CsvTable t;
+common::CsvTable sweep_table(const SweepResult& r, std::size_t k) {
+  common::CsvTable t;
   t.columns = columns;
   for (std::size_t i = 0; i < r.x.size(); ++i) t.rows.push_back(row_values(r.row(k, i)));
   return t;
@@ -183,8 +183,8 @@ nlohmann::ordered_json sweep_json(const SweepResult& r) {
     nlohmann::ordered_json s;
     s["I_A"] = r.currents[k];
     s["K_N_per_A"] = K.json();
-    s["L_inc_mH"] = Li.json(units::mH);
-    s["L_app_mH"] = La.json(units::mH);
+    s["L_inc_mH"] = Li.json(common::units::mH);
+    s["L_app_mH"] = La.json(common::units::mH);
     s["F_lorentz_N"] = F.json();
     s["max_abs_F_stress_minus_F_lorentz_over_max_F"] = dS.n ? num(dS.max) : nullptr;
     s["max_abs_F_virtual_minus_F_lorentz_over_max_F"] = dV.n ? num(dV.max) : nullptr;
@@ -213,7 +213,7 @@ nlohmann::ordered_json sweep_json(const SweepResult& r) {
       regions.push_back({{"region", ir.region},
                          {"material", ir.material},
                          {"B_knee_T", ir.B_knee_T},
-                         {"volume_mm3", ir.volume_m3 / units::mm3},
+                         {"volume_mm3", ir.volume_m3 / common::units::mm3},
                          {"fraction_above_knee", ir.fraction_above_knee},
                          {"B_mean_T", ir.B_mean_T},
                          {"B_avg_max_T", ir.B_avg_max_T},
@@ -232,9 +232,9 @@ nlohmann::ordered_json sweep_json(const SweepResult& r) {
                       {"Bd_mean_T", mr.Bd_mean_T},
                       {"Bd_avg_min_T", mr.Bd_avg_min_T},
                       {"Bd_avg_min_at_mm", point_mm(mr.Bd_avg_min_at)},
-                      {"Hd_at_min_kA_per_m", mr.Hd_at_min_A_per_m / units::kA_per_m},
-                      {"H_knee_kA_per_m", mr.has_knee ? num(mr.H_knee_A_per_m / units::kA_per_m) : nullptr},
-                      {"Hd_limit_kA_per_m", mr.has_knee ? num(mr.Hd_limit_A_per_m / units::kA_per_m) : nullptr},
+                      {"Hd_at_min_kA_per_m", mr.Hd_at_min_A_per_m / common::units::kA_per_m},
+                      {"H_knee_kA_per_m", mr.has_knee ? num(mr.H_knee_A_per_m / common::units::kA_per_m) : nullptr},
+                      {"Hd_limit_kA_per_m", mr.has_knee ? num(mr.Hd_limit_A_per_m / common::units::kA_per_m) : nullptr},
                       {"Bd_min_T_pointwise", mr.Bd_min_T},
                       {"Bd_min_at_mm", point_mm(mr.Bd_min_at)},
                       {"demag_ok", mr.demag_ok}});
@@ -277,12 +277,12 @@ nlohmann::ordered_json sweep_json(const SweepResult& r) {
 
 std::string sweep_report(const SweepResult& r) { return sweep_json(r).dump(2) + "\n"; }
 
-void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r) {
-  out.write(prefix + "table.csv", [&](std::ostream& os) { write_csv(os, sweep_table(r)); });
+void write_sweep_outputs(common::OutputDir& out, const std::string& prefix, const SweepResult& r) {
+  out.write(prefix + "table.csv", [&](std::ostream& os) { common::write_csv(os, sweep_table(r)); });
   if (r.currents.size() > 1)
     for (std::size_t k = 0; k < r.currents.size(); ++k)
       out.write(prefix + "table_I" + std::to_string(k + 1) + ".csv",
-                [&](std::ostream& os) { write_csv(os, sweep_table(r, k)); });
+                [&](std::ostream& os) { common::write_csv(os, sweep_table(r, k)); });
   out.write_text(prefix + "sweep.json", sweep_report(r));
 }
 

@@ -41,7 +41,7 @@ BHCurve::BHCurve(std::vector<double> H, std::vector<double> B) : H_(std::move(H)
     const double h0 = h[k - 1], h1 = h[k], d0 = delta[k - 1], d1 = delta[k];
     m_[k] = 3 * (h0 + h1) / ((2 * h1 + h0) / d0 + (h1 + 2 * h0) / d1);
   }
-  m_[n - 1] = std::min(constants::nu0, 3 * delta[n - 2]);
+  m_[n - 1] = std::min(common::constants::nu0, 3 * delta[n - 2]);
   m_[1] = std::min(m_[1], 2.9 * delta[0]);
   m_[0] = 0.5 * (3 * delta[0] - m_[1]);
   W_.assign(n, 0.0);
@@ -63,7 +63,7 @@ int BHCurve::interval(double B) const {
 double BHCurve::H(double B) const {
   const int k = interval(B);
   const auto ku = static_cast<std::size_t>(k);
-  if (ku + 1 == B_.size()) return H_[ku] + (B - B_[ku]) * constants::nu0;
+  if (ku + 1 == B_.size()) return H_[ku] + (B - B_[ku]) * common::constants::nu0;
   const auto& c = coef_[ku];
   const double t = B - B_[ku];
   return c.a + t * (c.b + t * (c.c + t * c.d));
@@ -72,7 +72,7 @@ double BHCurve::H(double B) const {
 double BHCurve::dH_dB(double B) const {
   const int k = interval(B);
   const auto ku = static_cast<std::size_t>(k);
-  if (ku + 1 == B_.size()) return constants::nu0;
+  if (ku + 1 == B_.size()) return common::constants::nu0;
   const auto& c = coef_[ku];
   const double t = B - B_[ku];
   return c.b + t * (2 * c.c + t * 3 * c.d);
@@ -82,7 +82,7 @@ double BHCurve::energy(double B) const {
   const int k = interval(B);
   const auto ku = static_cast<std::size_t>(k);
   const double t = B - B_[ku];
-  if (ku + 1 == B_.size()) return W_[ku] + t * (H_[ku] + t * constants::nu0 / 2);
+  if (ku + 1 == B_.size()) return W_[ku] + t * (H_[ku] + t * common::constants::nu0 / 2);
   const auto& c = coef_[ku];
   return W_[ku] + t * (c.a + t * (c.b / 2 + t * (c.c / 3 + t * c.d / 4)));
 }
@@ -103,9 +103,9 @@ ReluctivityEval BHCurve::eval(double b2) const {
   const double t = B - B_[ku];
   double H = 0, dH = 0;
   if (ku + 1 == B_.size()) {
-    H = H_[ku] + t * constants::nu0;
-    dH = constants::nu0;
-    e.w = W_[ku] + t * (H_[ku] + t * constants::nu0 / 2);
+    H = H_[ku] + t * common::constants::nu0;
+    dH = common::constants::nu0;
+    e.w = W_[ku] + t * (H_[ku] + t * common::constants::nu0 / 2);
   } else {
     const auto& c = coef_[ku];
     H = c.a + t * (c.b + t * (c.c + t * c.d));

@@ -102,7 +102,7 @@ CoilQuadrature coil_quadrature(const mesh::TriMesh& mesh, const mesh::Coil& coil
     const std::vector<mesh::Point> poly = clip_triangle(a, b, c, *coil.window);
     if (poly.size() < 3) continue;
     if (!is_affine(mesh, t))
-      throw SolverError(fmt::format("coil '{}': window cuts element {}, which is curved; windows need "
+      throw common::SolverError(fmt::format("coil '{}': window cuts element {}, which is curved; windows need "
                                     "straight-sided elements in the band region", coil.name, t));
     Eigen::Matrix2d J;
     J << b.x() - a.x(), c.x() - a.x(), b.y() - a.y(), c.y() - a.y();

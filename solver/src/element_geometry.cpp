@@ -15,7 +15,7 @@ GeometryCache::GeometryCache(const mesh::TriMesh& mesh, const TriangleRule& rule
     : rule_(rule), n_elem_(mesh.num_triangles()), nb_(mesh.order == 2 ? 6 : 3),
       nq_(static_cast<int>(rule.points.size())) {
   if (mesh.order == 2 && mesh.tri_mid.size() != mesh.tri.size())
-    throw SolverError("mesh has order 2 but no mid-nodes (tri_mid)");
+    throw common::SolverError("mesh has order 2 but no mid-nodes (tri_mid)");
   const auto nq = static_cast<std::size_t>(nq_), nb = static_cast<std::size_t>(nb_);
   std::vector<ShapeValues> sv;
   N_.resize(nq * nb);
@@ -45,7 +45,7 @@ GeometryCache::GeometryCache(const mesh::TriMesh& mesh, const TriangleRule& rule
       const double det = j11 * j22 - j12 * j21;
       if (!(det > 0) || !(r > 0)) {
         const mesh::Point c = mesh.centroid(t);
-        throw SolverError(fmt::format(
+        throw common::SolverError(fmt::format(
             "element {} (region '{}', centroid r = {:.6g} mm, z = {:.6g} mm) is inverted or degenerate: "
             "det J = {:.3g} m^2 at quadrature point {} (r = {:.6g} mm); check the mesh",
             t, mesh.regions[static_cast<std::size_t>(mesh.tri_region[t])].name, c.x() * 1e3, c.y() * 1e3, det,

@@ -49,15 +49,15 @@ struct MagnetostaticSolver::Impl {
       : problem(pb), mesh(m), options(opt), laws(build_material_laws(pb, m, pb.name)),
         geo(m, triangle_rule(effective_quadrature_degree(opt, m.order))), dofs(build_dof_map(m)),
         assembler(m, laws, geo, dofs), chol(opt.factorization) {
-    if (m.order != 1 && m.order != 2) throw SolverError(fmt::format("mesh order {} is not 1 or 2", m.order));
+    if (m.order != 1 && m.order != 2) throw common::SolverError(fmt::format("mesh order {} is not 1 or 2", m.order));
     if (geo.rule().degree < 2 * m.order - 1)
-      throw InputError(pb.name, "solver.quadrature_degree", 0,
+      throw common::InputError(pb.name, "solver.quadrature_degree", 0,
                        fmt::format("degree {} is too low for P{} elements (need >= {}; default {})", geo.rule().degree,
                                    m.order, 2 * m.order - 1, m.order == 1 ? 2 : 4));
-    if (m.tri_region.size() != m.tri.size()) throw SolverError("mesh: tri_region size differs from tri");
-    if (dofs.num_free() == 0) throw SolverError("mesh has no free unknowns (every node is constrained)");
+    if (m.tri_region.size() != m.tri.size()) throw common::SolverError("mesh: tri_region size differs from tri");
+    if (dofs.num_free() == 0) throw common::SolverError("mesh has no free unknowns (every node is constrained)");
     if (pb.boundary.kind == mesh::BoundaryKind::Open && !m.shell.present)
-      throw InputError(pb.name, "boundary", 0, "open boundary requested but the mesh has no shell region");
+      throw common::InputError(pb.name, "boundary", 0, "open boundary requested but the mesh has no shell region");
     F_magnet = assembler.magnet_load();
     F_body = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.nodes.size()));
     update_sources();
@@ -75,7 +75,7 @@ struct MagnetostaticSolver::Impl {
       const CoilQuadrature& q = coil_q.back();
       const double area = c.area > 0 ? c.area : q.area;
       if (!(area > 0) || q.points.empty())
-        throw InputError(problem.name, fmt::format("coil '{}'", c.name), 0, "coil covers no element of the mesh");
+        throw common::InputError(problem.name, fmt::format("coil '{}'", c.name), 0, "coil covers no element of the mesh");
       // (T2.19): F_i = N / A_c int_coil phi_i dV per unit current.
       Eigen::VectorXd F = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(mesh.nodes.size()));
       int nodes[max_nodes] = {};
@@ -129,7 +129,7 @@ MagnetostaticSolver& MagnetostaticSolver::operator=(MagnetostaticSolver&&) noexc
 void MagnetostaticSolver::set_sources(const mesh::Problem& pb) {
   Impl& m = *impl_;
   const auto fail = [&](const std::string& what) {
-    throw InputError(pb.name, "set_sources", 0, fmt::format("problem differs from the solver's: {}", what));
+    throw common::InputError(pb.name, "set_sources", 0, fmt::format("problem differs from the solver's: {}", what));
   };
   if (pb.regions.size() != m.problem.regions.size()) fail("number of regions");
   for (std::size_t i = 0; i < pb.regions.size(); ++i)
@@ -203,7 +203,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
     tm.factorization += seconds_since(t0);
     if (!st.ok) {
       m.factor_valid = false;
-      throw SolverError(fmt::format(
+      throw common::SolverError(fmt::format(
           "Newton iteration {}: the Jacobian is {} ({}; CHOLMOD at {}). For a monotone B-H curve and positive "
           "mu_r this cannot happen: check the materials (negative or zero permeability?) and the mesh",
           iteration, st.not_positive_definite ? "not positive definite" : "not factorisable", st.message,
@@ -231,7 +231,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
   sol.dofs = n;
   if (initial_guess) {
     if (initial_guess->A.size() != static_cast<Eigen::Index>(m.mesh.nodes.size()))
-      throw SolverError(fmt::format("initial guess has {} nodal values, the mesh has {} nodes",
+      throw common::SolverError(fmt::format("initial guess has {} nodal values, the mesh has {} nodes",
                                     initial_guess->A.size(), m.mesh.nodes.size()));
     for (std::size_t k = 0; k < n; ++k) x[static_cast<Eigen::Index>(k)] = initial_guess->A[m.dofs.node[k]];
   }
@@ -239,7 +239,7 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
     // J or N so large that the load overflows: no answer exists in double precision.
     const std::string why = fmt::format("the load vector is not finite (|F| = {}): a current density or turn "
                                         "count beyond the range of double precision", scale);
-    if (strict) throw SolverError("magnetostatic solve: " + why);
+    if (strict) throw common::SolverError("magnetostatic solve: " + why);
     sol.converged = false;
     sol.breakdown = true;
     sol.reason = why;
@@ -261,16 +261,16 @@ Solution MagnetostaticSolver::solve(const Solution* initial_guess) {
   bool breakdown = false;
   try {
     res = newton_solve(sys, x, scale, m.options.newton);
-  } catch (const InputError&) {
+  } catch (const common::InputError&) {
     throw;
-  } catch (const SolverError& e) {
+  } catch (const common::SolverError& e) {
     if (strict) throw;
     // Not factorisable (T2.23): report, with the last iterate.
     res.converged = false;
     res.reason = e.what();
     breakdown = true;
   }
-  log::debug("newton ({} unknowns, {}):\n{}", n, res.converged ? "converged" : "NOT converged",
+  common::log::debug("newton ({} unknowns, {}):\n{}", n, res.converged ? "converged" : "NOT converged",
              format_history(res.history));
   if (!res.converged && strict)
     throw ConvergenceError(fmt::format("magnetostatic solve ({} unknowns): {}\n{}", n, res.reason,
@@ -314,7 +314,7 @@ void MagnetostaticSolver::evaluate_energies(const Eigen::VectorXd& A, Solution& 
       if (law.iron) Bmax = std::max(Bmax, B.norm());
     }
     out.nu_element[t] = nu_sum / vol;
-    out.mu_r_element[t] = constants::nu0 / out.nu_element[t];
+    out.mu_r_element[t] = common::constants::nu0 / out.nu_element[t];
   }
   out.energy_J = W;
   out.coenergy_J = Wc;
@@ -324,7 +324,7 @@ void MagnetostaticSolver::evaluate_energies(const Eigen::VectorXd& A, Solution& 
 Eigen::VectorXd MagnetostaticSolver::solve_tangent(const Eigen::VectorXd& b) {
   Impl& m = *impl_;
   if (!m.factor_valid)
-    throw SolverError("solve_tangent: no Jacobian factor of a successful solve is in hand (call solve() first)");
+    throw common::SolverError("solve_tangent: no Jacobian factor of a successful solve is in hand (call solve() first)");
   const std::size_t n = m.dofs.num_free();
   Eigen::VectorXd bf(static_cast<Eigen::Index>(n)), x(static_cast<Eigen::Index>(n));
   for (std::size_t k = 0; k < n; ++k) bf[static_cast<Eigen::Index>(k)] = b[m.dofs.node[k]];
@@ -345,7 +345,7 @@ Eigen::VectorXd MagnetostaticSolver::incremental_response(std::size_t coil) {
 Eigen::VectorXd MagnetostaticSolver::frozen_response(const Solution& op, std::size_t coil) {
   Impl& m = *impl_;
   if (op.A.size() != static_cast<Eigen::Index>(m.mesh.nodes.size()))
-    throw SolverError("frozen_response: the operating point does not belong to this mesh");
+    throw common::SolverError("frozen_response: the operating point does not belong to this mesh");
   const Eigen::VectorXd& b = coil_unit_load(coil);
   if (!m.chol_frozen) {
     m.chol_frozen = std::make_unique<SparseCholesky>(m.options.factorization);
@@ -373,7 +373,7 @@ Eigen::VectorXd MagnetostaticSolver::frozen_response(const Solution& op, std::si
     t0 = Clock::now();
     const FactorStatus st = m.chol_frozen->factorize(values.data());
     m.timings.factorization += seconds_since(t0);
-    if (!st.ok) throw SolverError(fmt::format("frozen-permeability matrix: {} ({})", st.message, m.describe_dof(st.column)));
+    if (!st.ok) throw common::SolverError(fmt::format("frozen-permeability matrix: {} ({})", st.message, m.describe_dof(st.column)));
     m.frozen_A = op.A;
   }
   const std::size_t n = m.dofs.num_free();

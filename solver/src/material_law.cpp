@@ -55,7 +55,7 @@ std::vector<MaterialLaw> build_material_laws(const mesh::Problem& problem, const
     const mesh::MeshRegion& reg = mesh.regions[i];
     const auto it = problem.materials.find(reg.material);
     if (it == problem.materials.end())
-      throw InputError(file, fmt::format("region '{}'", reg.name), 0,
+      throw common::InputError(file, fmt::format("region '{}'", reg.name), 0,
                        fmt::format("material '{}' is not defined", reg.material));
     const mesh::MaterialSpec& spec = it->second;
     MaterialLaw law;
@@ -64,10 +64,10 @@ std::vector<MaterialLaw> build_material_laws(const mesh::Problem& problem, const
     switch (spec.kind) {
       case mesh::MaterialKind::Linear:
         if (!(spec.mu_r > 0))
-          throw InputError(file, fmt::format("material '{}'", spec.name), 0,
+          throw common::InputError(file, fmt::format("material '{}'", spec.name), 0,
                            fmt::format("mu_r must be positive (got {})", spec.mu_r));
         law.kind = LawKind::Linear;
-        law.nu = constants::nu0 / spec.mu_r;
+        law.nu = common::constants::nu0 / spec.mu_r;
         break;
       case mesh::MaterialKind::Nonlinear: {
         law.kind = LawKind::Nonlinear;
@@ -76,7 +76,7 @@ std::vector<MaterialLaw> build_material_laws(const mesh::Problem& problem, const
           try {
             curve = std::make_shared<const BHCurve>(spec.bh_H, spec.bh_B);
           } catch (const std::invalid_argument& e) {
-            throw InputError(file, fmt::format("material '{}'", spec.name), 0, e.what());
+            throw common::InputError(file, fmt::format("material '{}'", spec.name), 0, e.what());
           }
         }
         law.curve = curve;
@@ -85,15 +85,15 @@ std::vector<MaterialLaw> build_material_laws(const mesh::Problem& problem, const
       }
       case mesh::MaterialKind::PermanentMagnet: {
         if (!(spec.mu_r > 0))
-          throw InputError(file, fmt::format("material '{}'", spec.name), 0,
+          throw common::InputError(file, fmt::format("material '{}'", spec.name), 0,
                            fmt::format("recoil mu_r must be positive (got {})", spec.mu_r));
         law.kind = LawKind::Magnet;
-        law.nu = constants::nu0 / spec.mu_r;
+        law.nu = common::constants::nu0 / spec.mu_r;
         const mesh::Magnet* mag = nullptr;
         for (const auto& m : problem.magnets)
           if (m.region == static_cast<int>(i)) mag = &m;
         if (mag == nullptr)
-          throw InputError(file, fmt::format("region '{}'", reg.name), 0,
+          throw common::InputError(file, fmt::format("region '{}'", reg.name), 0,
                            fmt::format("region of magnet material '{}' has no magnet entry (direction)", spec.name));
         law.Br = spec.Br * Eigen::Vector2d(std::cos(mag->direction), std::sin(mag->direction));
         break;
@@ -101,10 +101,10 @@ std::vector<MaterialLaw> build_material_laws(const mesh::Problem& problem, const
     }
     if (reg.kind == mesh::RegionKind::Shell) {
       if (law.kind != LawKind::Linear)
-        throw InputError(file, fmt::format("region '{}'", reg.name), 0,
+        throw common::InputError(file, fmt::format("region '{}'", reg.name), 0,
                          "the open-boundary shell must be a linear material (air)");
       if (!mesh.shell.present || !(mesh.shell.r_out > mesh.shell.r_in) || !(mesh.shell.r_in > 0))
-        throw InputError(file, fmt::format("region '{}'", reg.name), 0,
+        throw common::InputError(file, fmt::format("region '{}'", reg.name), 0,
                          "shell region without valid shell geometry (r_in < r_out)");
       law.kind = LawKind::Shell;
       law.shell = {mesh.shell.z_c, mesh.shell.r_in, mesh.shell.r_out};

@@ -76,21 +76,21 @@ void SparseCholesky::analyze(int n, const std::vector<int>& colptr, const std::v
   const std::size_t nnz = rowind.size();
   m.A = cholmod_allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n), nnz, 1, 1, 1,
                                 CHOLMOD_REAL, &m.c);
-  if (!m.A) throw SolverError(fmt::format("CHOLMOD: cannot allocate a {} x {} matrix: {}", n, n, m.status_text()));
+  if (!m.A) throw common::SolverError(fmt::format("CHOLMOD: cannot allocate a {} x {} matrix: {}", n, n, m.status_text()));
   std::memcpy(m.A->p, colptr.data(), sizeof(int) * colptr.size());
   std::memcpy(m.A->i, rowind.data(), sizeof(int) * nnz);
   std::fill_n(static_cast<double*>(m.A->x), nnz, 0.0);
   for (int j = 0; j < n; ++j) static_cast<double*>(m.A->x)[colptr[static_cast<std::size_t>(j) + 1] - 1] = 1.0;
   m.L = cholmod_analyze(m.A, &m.c);
   if (!m.L || m.c.status < CHOLMOD_OK)
-    throw SolverError(fmt::format("CHOLMOD symbolic analysis failed ({} unknowns, {} nonzeros): {}", n, nnz,
+    throw common::SolverError(fmt::format("CHOLMOD symbolic analysis failed ({} unknowns, {} nonzeros): {}", n, nnz,
                                   m.status_text()));
 }
 
 FactorStatus SparseCholesky::factorize(const double* values) {
   Impl& m = *impl_;
   FactorStatus st;
-  if (!m.L) throw SolverError("SparseCholesky::factorize called before analyze");
+  if (!m.L) throw common::SolverError("SparseCholesky::factorize called before analyze");
   std::memcpy(m.A->x, values, sizeof(double) * m.A->nzmax);
   m.factored = false;
   const int ok = cholmod_factorize(m.A, m.L, &m.c);
@@ -123,11 +123,11 @@ FactorStatus SparseCholesky::factorize(const double* values) {
 
 void SparseCholesky::solve(const double* b, double* x) {
   Impl& m = *impl_;
-  if (!m.factored) throw SolverError("SparseCholesky::solve called without a valid factorisation");
+  if (!m.factored) throw common::SolverError("SparseCholesky::solve called without a valid factorisation");
   if (!m.B) m.B = cholmod_allocate_dense(static_cast<std::size_t>(m.n), 1, static_cast<std::size_t>(m.n), CHOLMOD_REAL, &m.c);
   std::memcpy(m.B->x, b, sizeof(double) * static_cast<std::size_t>(m.n));
   const int ok = cholmod_solve2(CHOLMOD_A, m.L, m.B, nullptr, &m.X, nullptr, &m.Y, &m.E, &m.c);
-  if (!ok || !m.X) throw SolverError(fmt::format("CHOLMOD solve failed: {}", m.status_text()));
+  if (!ok || !m.X) throw common::SolverError(fmt::format("CHOLMOD solve failed: {}", m.status_text()));
   std::memcpy(x, m.X->x, sizeof(double) * static_cast<std::size_t>(m.n));
 }
 

@@ -39,14 +39,14 @@ fs::path scratch(const std::string& name) {
 }
 
 void write_table(const fs::path& file) {
-  vca::CsvTable t;
+  vca::common::CsvTable t;
   t.columns = {"x_mm", "F_N", "K_N_per_A", "L_inc_mH", "L_app_mH"};
   for (int i = 0; i <= 65; ++i) {
     const double u = (i - 32.5) / 32.5, K = 5.77 * (1 - 0.2 * u * u);
     t.rows.push_back({double(i), 1.8 * K, K, 10 + 5 * i / 65.0, 11 + 5 * i / 65.0});
   }
   std::ofstream o(file);
-  vca::write_csv(o, t);
+  vca::common::write_csv(o, t);
 }
 }  // namespace
 
@@ -70,7 +70,7 @@ TEST(CmdSimulate, WritesAllOutputsWithTheIssueKeys) {
   for (const char* k : {"rise_time_s", "overshoot_pct", "settling_time_s", "final_position_mm",
                         "steady_state_error_mm", "peak_current_A", "peak_amplifier_voltage_V", "final_temperature_C"})
     EXPECT_TRUE(j.contains(k)) << k;
-  const auto csv = vca::read_csv(d / "out" / "sim.csv");
+  const auto csv = vca::common::read_csv(d / "out" / "sim.csv");
   for (const char* c : {"t_s", "x_mm", "v_m_per_s", "I_A", "V_cmd_V", "E_V", "T_coil_C", "R_ohm", "F_N"})
     EXPECT_GE(csv.column(c), 0) << c;
   // Same numbers as a direct library run of the same parameters.
@@ -96,7 +96,7 @@ TEST(CmdSimulate, BadInputWritesNothing) {
   try {
     run_cli({"simulate", (d / "case.toml").string(), "-o", (d / "out").string()});
     FAIL() << "expected InputError";
-  } catch (const vca::InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.key(), "dynamics.m_kg");
     EXPECT_EQ(e.line(), 3);
   }
@@ -106,13 +106,13 @@ TEST(CmdSimulate, BadInputWritesNothing) {
     std::ofstream c(d / "case2.toml");
     c << "[dynamics]\n[dynamics.thermal]\ncoil_diameter_mm = 38\n";
   }
-  EXPECT_THROW(run_cli({"simulate", (d / "case2.toml").string(), "-o", (d / "out").string()}), vca::InputError);
+  EXPECT_THROW(run_cli({"simulate", (d / "case2.toml").string(), "-o", (d / "out").string()}), vca::common::InputError);
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
 TEST(CmdIdentify, FitsChirpData) {
   const fs::path d = scratch("ident");
-  vca::CsvTable t;
+  vca::common::CsvTable t;
   t.columns = {"t_s", "V_cmd_V", "x_mm"};
   std::vector<double> V;
   for (int k = 0; k < 4000; ++k) {
@@ -123,7 +123,7 @@ TEST(CmdIdentify, FitsChirpData) {
   for (int k = 0; k < 4000; ++k) t.rows.push_back({k * 1e-3, V[k], x[k]});
   {
     std::ofstream o(d / "data.csv");
-    vca::write_csv(o, t);
+    vca::common::write_csv(o, t);
   }
   ASSERT_EQ(run_cli({"identify", (d / "data.csv").string(), "-o", (d / "out").string(), "--mass-g", "523.8"}), 0);
   std::ifstream js(d / "out" / "identify.json");

@@ -71,7 +71,7 @@ TEST(CaseFile, MaterialLibrary) {
   EXPECT_EQ(mag.kind, mesh::MaterialKind::PermanentMagnet);
   EXPECT_DOUBLE_EQ(mag.Br, 1.3);
   // mu_r = Br / (mu0 Hcb) with Hcb = 955 kA/m.
-  EXPECT_NEAR(mag.mu_r, 1.3 / (constants::mu0 * 955e3), 1e-4);
+  EXPECT_NEAR(mag.mu_r, 1.3 / (common::constants::mu0 * 955e3), 1e-4);
   EXPECT_DOUBLE_EQ(lib.at("copper").resistivity, 1.68e-8);
   EXPECT_DOUBLE_EQ(lib.at("air").mu_r, 1.0);
   EXPECT_DOUBLE_EQ(lib.at("aluminium").mu_r, 1.0);
@@ -89,7 +89,7 @@ Br_T = 1.2
 Hc_kA_per_m = 900
 )") + test::generic_case));
   EXPECT_EQ(c.model.base.materials.at("my_iron").bh_B.back(), 1.6);
-  EXPECT_NEAR(c.model.base.materials.at("my_magnet").mu_r, 1.2 / (constants::mu0 * 900e3), 1e-12);
+  EXPECT_NEAR(c.model.base.materials.at("my_magnet").mu_r, 1.2 / (common::constants::mu0 * 900e3), 1e-12);
 }
 
 // ---- errors: each names file, key, (line) and reason ----

@@ -13,7 +13,7 @@
 #include "readers.hpp"
 
 using namespace vca::design;
-using vca::InputError;
+using vca::common::InputError;
 
 namespace {
 std::map<std::string, vca::mesh::MaterialSpec> library() {
@@ -38,7 +38,7 @@ DesignSettings read(const std::string& text, const vca::mesh::CvcaParams* cvca =
 std::string error_of(const std::string& text) {
   try {
     read(text);
-  } catch (const InputError& e) {
+  } catch (const vca::common::InputError& e) {
     return e.key() + " @" + std::to_string(e.line()) + ": " + e.reason();
   }
   return "no error";
@@ -63,7 +63,7 @@ TEST(DesignSettings, PaperDefaults) {
   EXPECT_DOUBLE_EQ(s.nsga.constraint_tolerance, 1e-6);
   // Working point: the N42 line's maximum-energy point, not a typed constant.
   EXPECT_TRUE(s.working_point_from_line);
-  EXPECT_DOUBLE_EQ(s.spec.H_m, -1.3 / (2 * vca::constants::mu0 * 1.0833));
+  EXPECT_DOUBLE_EQ(s.spec.H_m, -1.3 / (2 * vca::common::constants::mu0 * 1.0833));
   EXPECT_DOUBLE_EQ(s.spec.B_m, 0.65);
   // Iron limit from the core material's knee.
   EXPECT_DOUBLE_EQ(s.B_limit, 1.6);

@@ -24,24 +24,24 @@ std::string write(const std::string& name, const std::string& text) {
   std::ofstream(p) << text;
   return p;
 }
-vca::InputError table_error(const std::string& text) {
+vca::common::InputError table_error(const std::string& text) {
   try {
     read_tables(write("t.csv", text));
-  } catch (const vca::InputError& e) {
+  } catch (const vca::common::InputError& e) {
     return e;
   }
   ADD_FAILURE() << "no error";
-  return vca::InputError("", "", 0, "");
+  return vca::common::InputError("", "", 0, "");
 }
-vca::InputError case_error(const std::string& text) {
+vca::common::InputError case_error(const std::string& text) {
   const std::string f = write("c.toml", text);
   try {
     vca::casefile::detail::read_dynamics(toml::parse_file(f), f, nullptr);
-  } catch (const vca::InputError& e) {
+  } catch (const vca::common::InputError& e) {
     return e;
   }
   ADD_FAILURE() << "no error";
-  return vca::InputError("", "", 0, "");
+  return vca::common::InputError("", "", 0, "");
 }
 }  // namespace
 

@@ -39,7 +39,7 @@ TEST(PostprocOptions, DefaultsKeysAndStrictness) {
   auto fails = [](const std::string& text, const std::string& key) {
     try {
       read((text));
-    } catch (const InputError& e) {
+    } catch (const common::InputError& e) {
       EXPECT_NE(e.key().find(key), std::string::npos) << e.what();
       return;
     }

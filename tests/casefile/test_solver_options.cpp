@@ -43,15 +43,15 @@ TEST(SolverOptions, ReadsEveryKey) {
 }
 
 TEST(SolverOptions, RejectsUnknownKeysAndBadValues) {
-  EXPECT_THROW(read(("[solver]\nordr = 2\n")), InputError);
-  EXPECT_THROW(read(("[solver]\norder = 3\n")), InputError);
-  EXPECT_THROW(read(("[solver]\nresidual_tol = -1\n")), InputError);
-  EXPECT_THROW(read(("[solver]\nfactorization = 'lu'\n")), InputError);
-  EXPECT_THROW(read(("solver = 3\n")), InputError);
+  EXPECT_THROW(read(("[solver]\nordr = 2\n")), common::InputError);
+  EXPECT_THROW(read(("[solver]\norder = 3\n")), common::InputError);
+  EXPECT_THROW(read(("[solver]\nresidual_tol = -1\n")), common::InputError);
+  EXPECT_THROW(read(("[solver]\nfactorization = 'lu'\n")), common::InputError);
+  EXPECT_THROW(read(("solver = 3\n")), common::InputError);
   try {
     read(("[solver]\n\nmax_newton_iterations = 0\n"));
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const common::InputError& e) {
     EXPECT_EQ(e.key(), "solver.max_newton_iterations");
     EXPECT_EQ(e.line(), 3);
     EXPECT_EQ(e.file(), "inline.toml");

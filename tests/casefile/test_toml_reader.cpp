@@ -4,7 +4,7 @@
 #include <vca/common/error.hpp>
 #include "toml_reader.hpp"
 
-using vca::InputError;
+using vca::common::InputError;
 using vca::casefile::TomlReader;
 
 namespace {
@@ -30,7 +30,7 @@ TEST(TomlReader, UnknownKeyNamesFileKeyAndLine) {
   try {
     c.finish();
     FAIL() << "expected InputError";
-  } catch (const InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.file(), "case.toml");
     EXPECT_EQ(e.key(), "cvca.rr_mm");
     EXPECT_EQ(e.line(), 3);
@@ -44,7 +44,7 @@ TEST(TomlReader, WrongTypeAndNegativeAreReported) {
   try {
     r.get_double("g_mm");
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.key(), "g_mm");
     EXPECT_EQ(e.line(), 1);
     EXPECT_NE(e.reason().find("expected a number"), std::string::npos);
@@ -52,7 +52,7 @@ TEST(TomlReader, WrongTypeAndNegativeAreReported) {
   try {
     r.get_positive("r_mm");
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_NE(e.reason().find("positive"), std::string::npos);
   }
@@ -65,7 +65,7 @@ TEST(TomlReader, MissingKeyIsReported) {
   try {
     m.get_double("order");
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.key(), "mesh.order");
     EXPECT_NE(e.reason().find("missing"), std::string::npos);
   }
@@ -77,8 +77,8 @@ TEST(TomlReader, ChoiceAndArrays) {
   EXPECT_EQ(r.get_choice("type", {"dirichlet", "open"}, "dirichlet"), "open");
   EXPECT_EQ(r.get_double_array("xs"), (std::vector<double>{1.0, 2.5}));
   EXPECT_EQ(r.get_double_matrix("m")[1][1], 2.0);
-  EXPECT_THROW(r.get_double_array("bad"), InputError);
-  EXPECT_THROW(r.get_choice("type", {"a", "b"}, "a"), InputError);
+  EXPECT_THROW(r.get_double_array("bad"), vca::common::InputError);
+  EXPECT_THROW(r.get_choice("type", {"a", "b"}, "a"), vca::common::InputError);
 }
 
 TEST(TomlReader, SyntaxErrorCarriesLine) {
@@ -91,7 +91,7 @@ TEST(TomlReader, SyntaxErrorCarriesLine) {
   try {
     TomlReader::parse_file(path);
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_EQ(e.file(), path);
   }

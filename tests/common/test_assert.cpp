@@ -17,7 +17,7 @@ int checked_at(const std::vector<int>& v, std::size_t i) {
 }
 
 TEST(Assert, OnPassesWhenTheConditionHolds) {
-  static_assert(vca::asserts_enabled);
+  static_assert(vca::common::asserts_enabled);
   const std::vector<int> v{1, 2, 3};
   EXPECT_EQ(checked_at(v, 2), 3);
 }
@@ -27,7 +27,7 @@ TEST(Assert, OnThrowsInternalErrorNamingFileLineAndCondition) {
   try {
     checked_at(v, 3);
     FAIL() << "no exception";
-  } catch (const vca::InternalError& e) {
+  } catch (const vca::common::InternalError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("test_assert.cpp:15:"), std::string::npos) << what;
     EXPECT_NE(what.find("assertion 'i < v.size()' failed"), std::string::npos) << what;

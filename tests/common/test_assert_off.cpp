@@ -7,7 +7,7 @@
 namespace {
 
 TEST(Assert, OffDoesNotEvaluateTheCondition) {
-  static_assert(!vca::asserts_enabled);
+  static_assert(!vca::common::asserts_enabled);
   int calls = 0;
   auto never = [&] {
     ++calls;

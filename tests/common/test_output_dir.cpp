@@ -12,7 +12,7 @@ TEST(OutputDir, NothingLeftWithoutCommit) {
   const fs::path dir = fs::path(::testing::TempDir()) / "od_abort";
   fs::remove_all(dir);
   {
-    vca::OutputDir out(dir);
+    vca::common::OutputDir out(dir);
     out.write_text("a.json", "{}");
     EXPECT_TRUE(fs::exists(out.staged("a.json")));
   }
@@ -25,7 +25,7 @@ TEST(OutputDir, CommitMovesFiles) {
   const fs::path dir = fs::path(::testing::TempDir()) / "od_commit";
   fs::remove_all(dir);
   {
-    vca::OutputDir out(dir);
+    vca::common::OutputDir out(dir);
     out.write_text("a.json", "{\"x\": 1}");
     out.write_text("frames/f0.txt", "0");
     out.commit();

@@ -10,7 +10,7 @@
 #include <vca/design/cvca_front.hpp>
 
 using namespace vca::design;
-using vca::constants::pi;
+using vca::common::constants::pi;
 
 namespace {
 DesignSettings settings() {

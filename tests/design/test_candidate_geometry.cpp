@@ -20,7 +20,7 @@
 #include <vca/casefile/case.hpp>
 
 using namespace vca::design;
-using vca::constants::pi;
+using vca::common::constants::pi;
 namespace fs = std::filesystem;
 
 namespace {
@@ -183,7 +183,7 @@ TEST(CandidateMapping, SafetyFactorLowersTheStatorFluxDensity) {
   EXPECT_NEAR(more.rule.Phi * 1.25 / (2 * pi * geo.r * more.rule.x1), s.B_limit, 1e-12);
   EXPECT_GT(more.cvca.x2, one.cvca.x2);
   s.stator_safety_factor = 0;
-  EXPECT_THROW(candidate_geometry(s, candidate_template(s), geo), vca::InputError);
+  EXPECT_THROW(candidate_geometry(s, candidate_template(s), geo), vca::common::InputError);
 }
 
 TEST(CandidateMapping, WarnsAboutFeaturesBelowTheMeshSize) {
@@ -212,7 +212,7 @@ TEST(CandidateMapping, WarnsAboutFeaturesBelowTheMeshSize) {
   geo.g = 2e-3;
   const auto bad = candidate_geometry(s, candidate_template(s), geo);
   EXPECT_TRUE(has_warning(bad, "g - c = 0 mm (coil thickness) is not positive"));
-  EXPECT_THROW(bad.cvca.validate("test"), vca::InputError);
+  EXPECT_THROW(bad.cvca.validate("test"), vca::common::InputError);
   // Template with other c or s than the design was optimised for.
   t = candidate_template(s);
   t.base.c = 1.5e-3;

@@ -12,8 +12,8 @@
 #include <vca/design/rng.hpp>
 
 using namespace vca::design;
-using vca::constants::mu0;
-using vca::constants::pi;
+using vca::common::constants::mu0;
+using vca::common::constants::pi;
 
 namespace {
 CircuitSpec paper_spec() { return CircuitSpec{}; }

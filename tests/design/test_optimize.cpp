@@ -49,11 +49,11 @@ fs::path temp_dir(const std::string& name) {
 TEST(OptimizeOutputs, ParetoCsvRowsSatisfyTheModel) {
   const auto dir = temp_dir("csv");
   {
-    vca::OutputDir out(dir);
+    vca::common::OutputDir out(dir);
     write_optimize_outputs(result(), out);
     out.commit();
   }
-  const auto t = vca::read_csv(dir / "pareto.csv");
+  const auto t = vca::common::read_csv(dir / "pareto.csv");
   for (const char* c : {"B_g_T", "J_A_per_mm2", "l_m_mm", "l_mm", "r_mm", "g_mm", "r_m_mm", "F_N", "P_W",
                         "i_w_A", "V_V", "R_ohm", "g6_P_minus_P_max_W", "g7_r_m_minus_r_mm", "g8_c_minus_g_mm",
                         "x1_mm", "x2_mm", "x3_mm", "selected"})
@@ -142,12 +142,12 @@ TEST(OptimizeOutputs, ImpossibleProblemThrowsAndWritesNothing) {
   const auto dir = temp_dir("none");
   EXPECT_THROW(
       {
-        vca::OutputDir out(dir);
+        vca::common::OutputDir out(dir);
         const auto r = run_optimize(s);
         write_optimize_outputs(r, out);
         out.commit();
       },
-      vca::SolverError);
+      vca::common::SolverError);
   EXPECT_FALSE(fs::exists(dir / "pareto.csv"));
 }
 
@@ -181,7 +181,7 @@ TEST(OptimizeOutputs, ParetoCsvReadsBackAndEveryRowMaps) {
   const auto& r = result();
   const auto dir = temp_dir("readback");
   {
-    vca::OutputDir out(dir);
+    vca::common::OutputDir out(dir);
     write_optimize_outputs(r, out);
     out.commit();
   }

@@ -31,28 +31,28 @@ fs::path write(const std::string& name, const std::string& text) {
   return p;
 }
 
-vca::InputError read_error(const std::string& name, const std::string& text) {
+vca::common::InputError read_error(const std::string& name, const std::string& text) {
   const auto p = write(name, text);
   try {
     read_pareto_csv(p);
-  } catch (const vca::InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.file(), p.string());
     fs::remove(p);
     return e;
   }
   ADD_FAILURE() << "no InputError for " << name;
-  return vca::InputError("", "", 0, "none");
+  return vca::common::InputError("", "", 0, "none");
 }
 
-vca::InputError rows_error(const std::string& spec, std::size_t n, std::size_t sel) {
+vca::common::InputError rows_error(const std::string& spec, std::size_t n, std::size_t sel) {
   try {
     select_rows(spec, n, sel);
-  } catch (const vca::InputError& e) {
+  } catch (const vca::common::InputError& e) {
     EXPECT_EQ(e.key(), "--rows") << spec;
     return e;
   }
   ADD_FAILURE() << "no InputError for --rows " << spec;
-  return vca::InputError("", "", 0, "none");
+  return vca::common::InputError("", "", 0, "none");
 }
 
 }  // namespace
@@ -112,7 +112,7 @@ TEST(ParetoCsv, ErrorsNameFileColumnAndLine) {
   e = read_error("sel", std::string(header) + sel);
   EXPECT_EQ(e.key(), "selected");
   // A missing file.
-  EXPECT_THROW(read_pareto_csv("/nonexistent/pareto.csv"), vca::InputError);
+  EXPECT_THROW(read_pareto_csv("/nonexistent/pareto.csv"), vca::common::InputError);
   // An empty table is fine; nothing selected.
   const auto p = write("empty", header);
   EXPECT_TRUE(read_pareto_csv(p).empty());

@@ -143,7 +143,7 @@ TEST(EndStops, RestingOnLowerStopStays) {
 }
 
 TEST(Thermal, CompiledAirTableEqualsTheShippedCsv) {
-  const auto csv = vca::read_csv(std::string(VCA_SOURCE_DIR) + "/cases/materials/air_properties.csv");
+  const auto csv = vca::common::read_csv(std::string(VCA_SOURCE_DIR) + "/cases/materials/air_properties.csv");
   const auto T = csv.values("T_K", "air"), nu = csv.values("nu_m2_s", "air"),
              k = csv.values("k_W_mK", "air"), al = csv.values("alpha_m2_s", "air"), Pr = csv.values("Pr", "air");
   ASSERT_EQ(T.size(), air_table().size());
@@ -154,7 +154,7 @@ TEST(Thermal, CompiledAirTableEqualsTheShippedCsv) {
     EXPECT_DOUBLE_EQ(air_table()[i].alpha_m2_s, al[i]);
     EXPECT_DOUBLE_EQ(air_table()[i].Pr, Pr[i]);
   }
-  EXPECT_THROW(air_properties(600.0), vca::SolverError);
+  EXPECT_THROW(air_properties(600.0), vca::common::SolverError);
 }
 
 // Churchill-Chu (31) computed separately (Python, double precision) at Ra = 1e4, Pr = 0.7:

@@ -284,13 +284,13 @@ TEST(Chart, MissingFont) {
 // panels is a programming error (std::invalid_argument, exit 4).
 TEST(Chart, BadInputThrows) {
   Figure fig = one(Panel{}, 10, 500);
-  EXPECT_THROW(render(fig), vca::InputError);
+  EXPECT_THROW(render(fig), vca::common::InputError);
   Figure empty;
   EXPECT_THROW(render(empty), std::invalid_argument);
   Panel p;
   p.x_range = Range{1, 1};
-  EXPECT_THROW(render(one(p)), vca::InputError);
+  EXPECT_THROW(render(one(p)), vca::common::InputError);
   Figure two_narrow = one(Panel{}, 64, 64);
   two_narrow.panels.resize(4);  // 16 px per panel: no room for the labels
-  EXPECT_THROW(render(two_narrow), vca::InputError);
+  EXPECT_THROW(render(two_narrow), vca::common::InputError);
 }

@@ -13,7 +13,7 @@
 
 namespace {
 
-using vca::constants::mu0;
+using vca::common::constants::mu0;
 
 TEST(RenderDemoField, CelMatchesCompleteEllipticIntegrals) {
   for (double k : {0.0, 0.1, 0.5, 0.9, 0.999}) {

@@ -25,7 +25,7 @@ using namespace vca::render;
 using vca::render::test::box_field;
 using vca::render::test::channel_diff;
 using vca::render::test::luma;
-using vca::units::mm;
+using vca::common::units::mm;
 
 class RenderImages : public vca::render::test::RendererTest {};
 
@@ -245,7 +245,7 @@ TEST(RenderThreads, OneRendererPerThread) {
   const auto f = box_field(2, [](double r, double) { return 0.5 * r * r; }, ramp);
   const auto ref = render_flux_density(f.mesh, f.psi, f.B, small());
   std::vector<Image> got(4);
-  vca::parallel_for(got.size(), [&](std::size_t k) { got[k] = render_flux_density(f.mesh, f.psi, f.B, small()).image; }, 2);
+  vca::common::parallel_for(got.size(), [&](std::size_t k) { got[k] = render_flux_density(f.mesh, f.psi, f.B, small()).image; }, 2);
   for (const auto& g : got) EXPECT_EQ(std::memcmp(g.rgba.data(), ref.image.rgba.data(), g.rgba.size()), 0);
 }
 
@@ -333,13 +333,13 @@ TEST_F(RenderImages, RejectsBadInput) {
   EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, nan_B, small()), std::invalid_argument);
   // Options a user chose (image size, window, flux per line) are input errors (exit 2 in the
   // app); inconsistent fields are the program's fault (std::invalid_argument, exit 4).
-  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, small(10, 10)), vca::InputError);
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, small(10, 10)), vca::common::InputError);
   PlotOptions o = small();
   o.window = vca::mesh::Box{0, 0, 0, 1};
-  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), vca::InputError);
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), vca::common::InputError);
   o = small();
   o.flux_per_line = -1;
-  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), vca::InputError);
+  EXPECT_THROW(renderer().flux_density(f.mesh, f.psi, f.B, o), vca::common::InputError);
 }
 
 // The user-option errors, one by one: each a vca::InputError whose message names the problem,
@@ -349,7 +349,7 @@ TEST_F(RenderImages, UserOptionErrorsAreInputErrors) {
   auto message = [&](const PlotOptions& o) -> std::string {
     try {
       renderer().flux_density(f.mesh, f.psi, f.B, o);
-    } catch (const vca::InputError& e) {
+    } catch (const vca::common::InputError& e) {
       return e.what();
     }
     return "no InputError";
@@ -359,7 +359,7 @@ TEST_F(RenderImages, UserOptionErrorsAreInputErrors) {
   PlotOptions o = small();
   o.B_max = 0.0;
   EXPECT_NE(message(o).find("B_max must be positive"), std::string::npos);
-  EXPECT_THROW(renderer().view_window(f.mesh, o), vca::InputError);
+  EXPECT_THROW(renderer().view_window(f.mesh, o), vca::common::InputError);
   o = small();
   o.flux_per_line = 1e-12;  // millions of lines in view
   EXPECT_NE(message(o).find("more than 2000 flux lines"), std::string::npos);
@@ -372,7 +372,7 @@ TEST_F(RenderImages, UserOptionErrorsAreInputErrors) {
   EXPECT_NE(message(o).find("subdivision 3"), std::string::npos);
   o = small();
   o.window = vca::mesh::Box{0, 1, 1, 1};
-  EXPECT_THROW(renderer().view_window(f.mesh, o), vca::InputError);
+  EXPECT_THROW(renderer().view_window(f.mesh, o), vca::common::InputError);
 }
 
 }  // namespace

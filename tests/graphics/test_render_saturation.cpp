@@ -19,7 +19,7 @@ using namespace vca::render;
 using vca::render::test::box_field;
 using vca::render::test::channel_diff;
 using vca::render::test::luma;
-using vca::units::mm;
+using vca::common::units::mm;
 
 class RenderSaturation : public vca::render::test::RendererTest {};
 

@@ -19,7 +19,7 @@ namespace {
 using namespace vca::render;
 using vca::render::test::box_field;
 using vca::render::test::channel_diff;
-using vca::units::mm;
+using vca::common::units::mm;
 
 class RenderSeries : public vca::render::test::RendererTest {};
 

@@ -19,16 +19,16 @@ inline std::filesystem::path write_case(const std::string& name, const std::stri
 }
 
 /// Load a case expecting an InputError; returns it (fails the test if none is thrown).
-inline InputError expect_case_error(const std::string& name, const std::string& text) {
+inline common::InputError expect_case_error(const std::string& name, const std::string& text) {
   const auto p = write_case(name, text);
   try {
     casefile::load_case(p);
-  } catch (const InputError& e) {
+  } catch (const common::InputError& e) {
     EXPECT_EQ(e.file(), p.string()) << e.what();
     return e;
   }
   ADD_FAILURE() << "expected an InputError for " << name;
-  return InputError("", "", 0, "none");
+  return common::InputError("", "", 0, "none");
 }
 
 /// A minimal valid generic case: an iron block and a coil in air.

@@ -118,7 +118,7 @@ TEST(Saturation, KneeFractionMaximaAndElementMap) {
   // linear weight: exact to round-off.
   EXPECT_NEAR(ir.fraction_above_knee, 0.625, 1e-12);
   EXPECT_NEAR(rep.sat_fraction, 0.625, 1e-12);
-  EXPECT_NEAR(ir.volume_m3, constants::pi * (0.015 * 0.015 - 0.005 * 0.005) * 0.005, 1e-12 * ir.volume_m3);
+  EXPECT_NEAR(ir.volume_m3, common::constants::pi * (0.015 * 0.015 - 0.005 * 0.005) * 0.005, 1e-12 * ir.volume_m3);
   // Mean |B| = 150 int r^2 dr / int r dr over [5, 15] mm.
   const double mean = 150 * (2.0 / 3) * (std::pow(0.015, 3) - std::pow(0.005, 3)) / (0.015 * 0.015 - 0.005 * 0.005);
   EXPECT_NEAR(ir.B_mean_T, mean, 1e-4 * mean);  // midpoint rule on r^2: O(delta^2)
@@ -147,7 +147,7 @@ TEST(Saturation, MagnetOperatingPointAndDemagnetisationCheck) {
   // B.d = B_z = 3 c r in the magnet (r in [5, 15] mm); H.d = nu_m (B.d - Br). Choose c so that
   // the disc-averaged minimum (near r = 5 mm) gives H.d between H_knee and 0.9 H_knee.
   const double c = 2.0;  // B_z = 6 r: 0.03 T at 5 mm
-  const double nu_m = constants::nu0 / 1.05;
+  const double nu_m = common::constants::nu0 / 1.05;
   const Eigen::VectorXd A = quadratic_A(Blocks().m, c);
   // H.d at B.d ~ 0.03..0.033 T: nu_m (0.031 - 1.2) ~ -886 kA/m. Knee -950 kA/m: passes without a
   // margin (-886 > -950), fails with 10 % (-886 < -855).

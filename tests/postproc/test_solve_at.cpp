@@ -66,7 +66,7 @@ TEST(SolveAt, FailureIsAStatusWhenAskedAndAnErrorOtherwise) {
   const casefile::Case& c = test::paper_case();
   SolveAtOptions o = options_of(c);
   o.solver.newton.max_iterations = 1;
-  EXPECT_THROW(solve_at(c.model, 0.0, o), SolverError);
+  EXPECT_THROW(solve_at(c.model, 0.0, o), common::SolverError);
   o.throw_on_failure = false;
   const SolveAt r = solve_at(c.model, 0.0, o);
   EXPECT_FALSE(r.ok());
@@ -78,7 +78,7 @@ TEST(SolveAt, FailureIsAStatusWhenAskedAndAnErrorOtherwise) {
 TEST(SolveAt, PositionIsCheckedLikeTheCasesXmm) {
   const casefile::Case& c = test::paper_case();
   const SolveAtOptions o = options_of(c);
-  EXPECT_THROW(solve_at(c.model, std::nan(""), o), InputError);
-  EXPECT_THROW(solve_at(c.model, 66e-3, o), InputError);
-  EXPECT_THROW(solve_at(c.model, -1e-3, o), InputError);
+  EXPECT_THROW(solve_at(c.model, std::nan(""), o), common::InputError);
+  EXPECT_THROW(solve_at(c.model, 66e-3, o), common::InputError);
+  EXPECT_THROW(solve_at(c.model, -1e-3, o), common::InputError);
 }

@@ -40,7 +40,7 @@ TEST(Sweep, TableIsIdenticalForOneAndTwoThreads) {
   const SweepResult a = reduced_sweep(1, 2), b = reduced_sweep(2, 2);
   EXPECT_EQ(a.blocks, 3u);
   EXPECT_EQ(b.threads, 2u);
-  const CsvTable ta = sweep_table(a), tb = sweep_table(b);
+  const common::CsvTable ta = sweep_table(a), tb = sweep_table(b);
   ASSERT_EQ(ta.rows.size(), 5u);
   ASSERT_EQ(ta.rows.size(), tb.rows.size());
   for (std::size_t i = 0; i < ta.rows.size(); ++i)
@@ -67,11 +67,11 @@ TEST(Sweep, OutputsCarryTheContractColumnsAndKeys) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "postproc_sweep_out";
   std::filesystem::remove_all(dir);
   {
-    OutputDir out(dir);
+    common::OutputDir out(dir);
     write_sweep_outputs(out, "", r);
     out.commit();
   }
-  const CsvTable t = read_csv(dir / "table.csv");
+  const common::CsvTable t = common::read_csv(dir / "table.csv");
   for (const char* col : {"x_mm", "I_A", "F_lorentz_N", "F_stress_N", "F_virtual_N", "K_N_per_A", "psi_Wb", "L_inc_mH",
                           "L_app_mH", "kB_Vs_per_m", "B_max_iron_T", "B_avg_max_iron_T", "sat_fraction",
                           "psi_magnet_Wb", "newton_iterations", "Bm_min_T"})
@@ -83,7 +83,7 @@ TEST(Sweep, OutputsCarryTheContractColumnsAndKeys) {
   EXPECT_NEAR(t.values("L_inc_mH", "t")[0], r.rows[0].L_inc * 1e3, 1e-9 * r.rows[0].L_inc * 1e3);
   // One table per current as well, x strictly increasing (what vca simulate --tables reads).
   for (const char* f : {"table_I1.csv", "table_I2.csv"}) {
-    const CsvTable tk = read_csv(dir / f);
+    const common::CsvTable tk = common::read_csv(dir / f);
     ASSERT_EQ(tk.rows.size(), 3u);
     EXPECT_DOUBLE_EQ(tk.values("I_A", f)[0], std::string(f) == "table_I1.csv" ? 1.0 : 1.8);
   }
@@ -114,16 +114,16 @@ TEST(Sweep, InputErrors) {
   SweepOptions so;
   so.progress = false;
   so.x = {10e-3, 10e-3};
-  EXPECT_THROW(run_sweep(test::paper_case().model, so), InputError);  // not strictly increasing
+  EXPECT_THROW(run_sweep(test::paper_case().model, so), common::InputError);  // not strictly increasing
   so.x = {10e-3, 70e-3};
-  EXPECT_THROW(run_sweep(test::paper_case().model, so), InputError);  // outside the stroke
+  EXPECT_THROW(run_sweep(test::paper_case().model, so), common::InputError);  // outside the stroke
   // A generic case whose regions move cannot use one fixed mesh.
   mesh::Model c;
   c.source = "moving.toml";
   c.base = test::coaxial_problem(test::CoaxialCoils{}, 1.0, 1.0, 1e-3);
   c.base.regions[0].moves = true;
   so.x = {0.0};
-  EXPECT_THROW(run_sweep(c, so), InputError);
+  EXPECT_THROW(run_sweep(c, so), common::InputError);
 }
 
 TEST(Sweep, GenericCaseWithoutIronOrMagnet) {
@@ -163,7 +163,7 @@ TEST(Sweep, AFailedPositionIsMarkedAndTheSweepGoesOn) {
   ref.fail_rows_for_testing.clear();
   const SweepResult q = run_sweep(test::paper_case().model, ref);
   for (std::size_t i : {0u, 2u}) EXPECT_NEAR(r.rows[i].F_lorentz, q.rows[i].F_lorentz, 1e-8 * std::abs(q.rows[i].F_lorentz));
-  const CsvTable t = sweep_table(r);
+  const common::CsvTable t = sweep_table(r);
   const int cs = t.column("status");
   ASSERT_GE(cs, 0);
   EXPECT_EQ(t.rows[1][static_cast<std::size_t>(cs)], 1.0);

@@ -23,7 +23,7 @@
 
 using namespace vca;
 using namespace vca::solver;
-using constants::mu0;
+using common::constants::mu0;
 using std::numbers::pi;
 
 namespace {

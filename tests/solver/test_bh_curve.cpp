@@ -11,8 +11,8 @@
 #include "test_meshes.hpp"
 
 using namespace vca::solver;
-using vca::constants::mu0;
-using vca::constants::nu0;
+using vca::common::constants::mu0;
+using vca::common::constants::nu0;
 
 namespace {
 BHCurve steel() {

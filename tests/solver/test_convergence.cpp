@@ -40,7 +40,7 @@ Errors solve_and_measure(int order, int n, int qdeg) {
   SolverOptions opt;
   opt.quadrature_degree = qdeg;
   MagnetostaticSolver s(pb, m, opt);
-  const double nu = constants::nu0;
+  const double nu = common::constants::nu0;
   s.set_body_source([nu](double r, double z) { return nu * (8 * r + pi * pi * r * (1 - r * r)) * std::sin(pi * z); });
   const Solution sol = s.solve();
   // Error norms with a degree-14 collapsed rule, dV = 2 pi r dA.

@@ -41,7 +41,7 @@ std::vector<MaterialLaw> all_laws() {
   std::vector<MaterialLaw> laws;
   MaterialLaw lin;
   lin.kind = LawKind::Linear;
-  lin.nu = constants::nu0 / 7.5;
+  lin.nu = common::constants::nu0 / 7.5;
   laws.push_back(lin);
   MaterialLaw nl;
   nl.kind = LawKind::Nonlinear;
@@ -50,12 +50,12 @@ std::vector<MaterialLaw> all_laws() {
   laws.push_back(nl);
   MaterialLaw mag;
   mag.kind = LawKind::Magnet;
-  mag.nu = constants::nu0 / 1.0833;
+  mag.nu = common::constants::nu0 / 1.0833;
   mag.Br = 1.3 * Eigen::Vector2d(std::cos(1.2), std::sin(1.2));
   laws.push_back(mag);
   MaterialLaw sh;
   sh.kind = LawKind::Shell;
-  sh.nu = constants::nu0;
+  sh.nu = common::constants::nu0;
   sh.shell = {0.0, 0.02, 0.03};
   laws.push_back(sh);
   return laws;

@@ -115,7 +115,7 @@ TEST(Nonlinear, LinearTableReproducesLinearSolver) {
   t.kind = mesh::MaterialKind::Nonlinear;
   for (int i = 0; i <= 20; ++i) {
     t.bh_B.push_back(i);
-    t.bh_H.push_back(i / (constants::mu0 * mu_r));
+    t.bh_H.push_back(i / (common::constants::mu0 * mu_r));
   }
   tab.materials["steel_1010"] = t;
   const Solution a = solve(lin, p.m), b = solve(tab, p.m);
@@ -207,7 +207,7 @@ TEST(Nonlinear, InvertedElementIsReported) {
   try {
     solve(pb, m);
     FAIL() << "expected SolverError";
-  } catch (const SolverError& e) {
+  } catch (const common::SolverError& e) {
     EXPECT_NE(std::string(e.what()).find("element 5"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos) << e.what();
   }
@@ -218,8 +218,8 @@ TEST(Nonlinear, SetSourcesRejectsADifferentProblem) {
   MagnetostaticSolver sv(p.pb, p.m);
   mesh::Problem q = p.pb;
   q.regions[0].material = "air";
-  EXPECT_THROW(sv.set_sources(q), InputError);
-  EXPECT_THROW(sv.incremental_response(0), SolverError);  // no solve yet
+  EXPECT_THROW(sv.set_sources(q), common::InputError);
+  EXPECT_THROW(sv.incremental_response(0), common::SolverError);  // no solve yet
 }
 
 TEST(Nonlinear, CoenergyDerivativeIsTheLorentzForce) {
@@ -249,7 +249,7 @@ TEST(Nonlinear, StatusInsteadOfAbortForANonFiniteLoad) {
   pb.coils[0].current = 1e305;
   const mesh::TriMesh m = mesh::generate_mesh(pb);
   solver::SolverOptions o;
-  EXPECT_THROW(solver::solve(pb, m, o), SolverError);
+  EXPECT_THROW(solver::solve(pb, m, o), common::SolverError);
   o.newton.error_on_nonconvergence = false;
   const solver::Solution s = solver::solve(pb, m, o);
   EXPECT_FALSE(s.converged);

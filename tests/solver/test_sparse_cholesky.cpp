@@ -77,7 +77,7 @@ TEST_P(Cholesky, ReportsIndefiniteMatrix) {
   EXPECT_GE(st.column, 0);
   EXPECT_FALSE(chol.factorized());
   Eigen::VectorXd b = Eigen::VectorXd::Ones(n), x(n);
-  EXPECT_THROW(chol.solve(b.data(), x.data()), vca::SolverError);
+  EXPECT_THROW(chol.solve(b.data(), x.data()), vca::common::SolverError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Cholesky,

@@ -49,7 +49,7 @@ bool is_line(Style st) { return st == Style::Line || st == Style::Dashed; }
 Range axis_range(const Panel& p, bool x_axis) {
   if (const auto& fixed = x_axis ? p.x_range : p.y_range) {
     if (!(fixed->hi > fixed->lo) || !std::isfinite(fixed->hi - fixed->lo))
-      throw InputError("", "", 0, fmt::format("plot '{}': fixed {} range needs finite lo < hi", p.title, x_axis ? "x" : "y"));
+      throw common::InputError("", "", 0, fmt::format("plot '{}': fixed {} range needs finite lo < hi", p.title, x_axis ? "x" : "y"));
     return *fixed;
   }
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -207,7 +207,7 @@ PlotFrame draw_panel(Image& img, Coverage& cov, const Text& text, const Panel& p
   f.left = ox + static_cast<int>(ylab_w + 2.6 * fs + 14);
   f.right = ox + pw - 1 - static_cast<int>(1.5 * fs);
   if (f.right - f.left < 16 || f.bottom - f.top < 16)
-    throw InputError("", "", 0, fmt::format("plot '{}': {}x{} px is too small for the labels", p.title, pw, H));
+    throw common::InputError("", "", 0, fmt::format("plot '{}': {}x{} px is too small for the labels", p.title, pw, H));
   const TickSet xt = raster::nice_ticks(f.x0, f.x1, std::max(2, static_cast<int>((f.right - f.left) / (5 * fs))));
 
   // Grid, ticks and tick labels.
@@ -244,7 +244,7 @@ PlotFrame draw_panel(Image& img, Coverage& cov, const Text& text, const Panel& p
 
 RenderedFigure render(const Figure& fig) {
   if (fig.width < 64 || fig.height < 64 || fig.width > 8192 || fig.height > 8192)
-    throw InputError("", "", 0, fmt::format("plot: figure size {}x{} outside 64..8192 px", fig.width, fig.height));
+    throw common::InputError("", "", 0, fmt::format("plot: figure size {}x{} outside 64..8192 px", fig.width, fig.height));
   if (fig.panels.empty()) throw std::invalid_argument("plot: a figure needs at least one panel");
   std::unique_ptr<Font> font;
   try {

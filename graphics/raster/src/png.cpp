@@ -111,7 +111,7 @@ void write_png(const Image& image, std::ostream& out) {
 }
 
 void write_png(const Image& image, const std::filesystem::path& path) {
-  write_file_atomic(path, [&](std::ostream& out) { write_png(image, out); });
+  common::write_file_atomic(path, [&](std::ostream& out) { write_png(image, out); });
 }
 
 std::vector<std::uint8_t> encode_png(const Image& image) {

@@ -54,7 +54,7 @@ FluxDensityImage draw_flux_density(Resources& res, const mesh::TriMesh& mesh, st
     }
   }
   // Colour bar [0, B_max]: |B| >= 0, so zero is the natural bottom (one scale for all frames).
-  if (opt.B_max && !(*opt.B_max > 0)) throw InputError("", "", 0, "render: B_max must be positive");
+  if (opt.B_max && !(*opt.B_max > 0)) throw common::InputError("", "", 0, "render: B_max must be positive");
   f.cbar_lo = 0;
   f.cbar_hi = opt.B_max.value_or(out.B_max_in_view > 0 ? out.B_max_in_view : 1.0);
   const TickSet cticks = nice_ticks(f.cbar_lo, f.cbar_hi, std::max(3, static_cast<int>((f.cbar_y1 - f.cbar_y0) / (3 * L.s))));

@@ -60,9 +60,9 @@ mesh::Box auto_window(const LayoutSpec& spec, double aspect) {
 Layout compute_layout(const LayoutSpec& spec, const Font& font) {
   const int W = spec.width, H = spec.height;
   if (W < 64 || H < 64 || W > 8192 || H > 8192)
-    throw InputError("", "", 0, fmt::format("render: image size {}x{} outside 64..8192 px", W, H));
+    throw common::InputError("", "", 0, fmt::format("render: image size {}x{} outside 64..8192 px", W, H));
   if (spec.window && !(spec.window->r1 > spec.window->r0 && spec.window->z1 > spec.window->z0))
-    throw InputError("", "", 0, "render: the view window is empty (need r1 > r0 and z1 > z0)");
+    throw common::InputError("", "", 0, "render: the view window is empty (need r1 > r0 and z1 > z0)");
   Layout L;
   // Base size: 1/45 of the height (24 px at 1080 rows), narrower images scale by width.
   L.s = std::clamp(std::min(H / 45.0, W / 60.0), 10.0, 48.0);
@@ -87,7 +87,7 @@ Layout compute_layout(const LayoutSpec& spec, const Font& font) {
     const double left = m + 1.2 * L.label_px + 0.4 * s + z_label_w + 0.3 * s + L.tick_len;
     const double aw = W - left - right, ah = H - top - bottom;
     if (aw < 16 || ah < 16)
-      throw InputError("", "", 0, fmt::format("render: image {}x{} too small for the labels", W, H));
+      throw common::InputError("", "", 0, fmt::format("render: image {}x{} too small for the labels", W, H));
     window = spec.window ? *spec.window : auto_window(spec, aw / ah);
     const double ww = window.r1 - window.r0, wh = window.z1 - window.z0;
     const double scale = std::min(aw / ww, ah / wh);
@@ -101,16 +101,16 @@ Layout compute_layout(const LayoutSpec& spec, const Font& font) {
     f.y0 = std::round(top + (ah - ph) / 2);
     f.x1 = f.x0 + pw;
     f.y1 = f.y0 + ph;
-    L.r_ticks = nice_ticks(window.r0 / units::mm, window.r1 / units::mm, std::max(3, static_cast<int>(pw / (4.5 * s))));
-    L.z_ticks = nice_ticks(window.z0 / units::mm, window.z1 / units::mm, std::max(2, static_cast<int>(ph / (3.5 * s))));
+    L.r_ticks = nice_ticks(window.r0 / common::units::mm, window.r1 / common::units::mm, std::max(3, static_cast<int>(pw / (4.5 * s))));
+    L.z_ticks = nice_ticks(window.z0 / common::units::mm, window.z1 / common::units::mm, std::max(2, static_cast<int>(ph / (3.5 * s))));
     z_label_w = 0;
     for (double v : L.z_ticks.values) z_label_w = std::max(z_label_w, font.width(tick_label(v, L.z_ticks), L.tick_px));
   }
   PlotFrame& f = L.frame;
   f.r_ticks.clear();
   f.z_ticks.clear();
-  for (double v : L.r_ticks.values) f.r_ticks.push_back(v * units::mm);
-  for (double v : L.z_ticks.values) f.z_ticks.push_back(v * units::mm);
+  for (double v : L.r_ticks.values) f.r_ticks.push_back(v * common::units::mm);
+  for (double v : L.z_ticks.values) f.z_ticks.push_back(v * common::units::mm);
   f.cbar_x0 = std::round(f.x1 + cbar_gap);
   f.cbar_x1 = f.cbar_x0 + std::round(cbar_w);
   f.cbar_y0 = f.y0;

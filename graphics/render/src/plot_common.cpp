@@ -17,7 +17,7 @@ PhaseTimer::PhaseTimer(const char* plot) : plot_(plot), t0_(std::chrono::steady_
 
 void PhaseTimer::operator()(const char* phase) {
   const auto t = std::chrono::steady_clock::now();
-  log::debug("render: {} {} {:.1f} ms", plot_, phase, std::chrono::duration<double, std::milli>(t - t0_).count());
+  common::log::debug("render: {} {} {:.1f} ms", plot_, phase, std::chrono::duration<double, std::milli>(t - t0_).count());
   t0_ = t;
 }
 
@@ -112,7 +112,7 @@ std::vector<char> visible_triangles(const mesh::TriMesh& mesh, const mesh::Box& 
 std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector<char>& visible,
                                     double px_per_m, int fixed) {
   if (fixed != 0 && (fixed < 1 || fixed > 16 || (fixed & (fixed - 1)) != 0))
-    throw InputError("", "", 0, fmt::format("render: subdivision {} is not 0 (automatic) or a power of two 1..16", fixed));
+    throw common::InputError("", "", 0, fmt::format("render: subdivision {} is not 0 (automatic) or a power of two 1..16", fixed));
   std::vector<int> level(mesh.num_triangles(), 0);
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     if (!visible[t]) continue;
@@ -139,10 +139,10 @@ std::vector<int> subdivision_levels(const mesh::TriMesh& mesh, const std::vector
 double flux_spacing(double psi_min, double psi_max, const PlotOptions& opt) {
   constexpr double two_pi = 2 * std::numbers::pi;
   if (opt.flux_per_line) {
-    if (!(*opt.flux_per_line > 0)) throw InputError("", "", 0, "render: flux_per_line must be positive");
+    if (!(*opt.flux_per_line > 0)) throw common::InputError("", "", 0, "render: flux_per_line must be positive");
     return *opt.flux_per_line / two_pi;
   }
-  if (opt.flux_lines < 1) throw InputError("", "", 0, "render: flux_lines must be at least 1");
+  if (opt.flux_lines < 1) throw common::InputError("", "", 0, "render: flux_lines must be at least 1");
   return psi_max > psi_min ? nearest_125(two_pi * (psi_max - psi_min) / opt.flux_lines) / two_pi : 0.0;
 }
 
@@ -151,7 +151,7 @@ std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOption
   std::vector<double> levels;
   if (!(dpsi > 0) || !(psi_max > psi_min)) return levels;
   const double k0 = std::ceil(psi_min / dpsi), k1 = std::floor(psi_max / dpsi);
-  if (k1 - k0 > 2000) throw InputError("", "", 0, "render: more than 2000 flux lines in view; raise flux_per_line");
+  if (k1 - k0 > 2000) throw common::InputError("", "", 0, "render: more than 2000 flux lines in view; raise flux_per_line");
   const double eps = 1e-9 * (psi_max - psi_min);
   for (double k = k0; k <= k1; k += 1)
     if (k * dpsi > psi_min + eps && k * dpsi < psi_max - eps) levels.push_back(k * dpsi);

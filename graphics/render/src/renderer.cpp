@@ -42,7 +42,7 @@ SaturationImage Renderer::saturation(const mesh::TriMesh& mesh, std::span<const 
 }
 
 mesh::Box Renderer::view_window(const mesh::TriMesh& mesh, const PlotOptions& options) {
-  if (options.B_max && !(*options.B_max > 0)) throw InputError("", "", 0, "render: B_max must be positive");
+  if (options.B_max && !(*options.B_max > 0)) throw common::InputError("", "", 0, "render: B_max must be positive");
   return detail::flux_density_layout(impl_->res, mesh, options, options.B_max.value_or(1.0)).frame.window;
 }
 
@@ -60,7 +60,7 @@ SaturationImage render_saturation(const mesh::TriMesh& mesh, std::span<const dou
 }
 
 std::string plot_title(const std::string& case_name, double x, double current) {
-  return fmt::format("{}: x = {:.1f} mm, I = {:.2f} A", case_name, x / units::mm, current);
+  return fmt::format("{}: x = {:.1f} mm, I = {:.2f} A", case_name, x / common::units::mm, current);
 }
 
 std::vector<RegionSaturation> saturation_regions(const mesh::TriMesh& mesh,

@@ -145,7 +145,7 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   const double mx = f.x_of(out.max_at.x()), my = f.y_of(out.max_at.y());
   const std::vector<std::string> label = {
       fmt::format("max |B| = {:.2f} T", out.max_B), fmt::format("= {:.2f} × B_knee", out.max_ratio),
-      fmt::format("at r = {:.1f} mm, z = {:.1f} mm", out.max_at.x() / units::mm, out.max_at.y() / units::mm)};
+      fmt::format("at r = {:.1f} mm, z = {:.1f} mm", out.max_at.x() / common::units::mm, out.max_at.y() / common::units::mm)};
   const double lpx = L.tick_px;
   double text_w = 0;
   for (const auto& l : label) text_w = std::max(text_w, res.regular.width(l, lpx));
@@ -248,8 +248,8 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   else
     sub = fmt::format("Iron saturation |B| / B_knee: below the knee everywhere (max {:.2f} × B_knee)", out.max_ratio);
   if (out.any_iron && !out.max_in_view)
-    sub += fmt::format("; max at r = {:.1f}, z = {:.1f} mm, outside the view", out.max_at.x() / units::mm,
-                       out.max_at.y() / units::mm);
+    sub += fmt::format("; max at r = {:.1f}, z = {:.1f} mm, outside the view", out.max_at.x() / common::units::mm,
+                       out.max_at.y() / common::units::mm);
   draw_titles(out.image, L, opt.title, sub, res);
   lap("text");
   out.frame = f;

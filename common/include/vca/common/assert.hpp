@@ -16,19 +16,19 @@
 
 #include <vca/common/error.hpp>
 
-namespace vca::detail {
+namespace vca::common::detail {
 /// Throws InternalError naming @p file, @p line, @p condition and @p message.
 [[noreturn]] void assert_failed(const char* condition, std::string_view message, const char* file, int line);
-}  // namespace vca::detail
+}  // namespace vca::common::detail
 
 #if defined(VCA_ENABLE_ASSERTS)
 #define VCA_ASSERT(cond, msg) \
-  (static_cast<bool>(cond) ? static_cast<void>(0) : ::vca::detail::assert_failed(#cond, (msg), __FILE__, __LINE__))
+  (static_cast<bool>(cond) ? static_cast<void>(0) : ::vca::common::detail::assert_failed(#cond, (msg), __FILE__, __LINE__))
 #else
 #define VCA_ASSERT(cond, msg) static_cast<void>(sizeof(static_cast<bool>(cond)))
 #endif
 
-namespace vca {
+namespace vca::common {
 /// True if VCA_ASSERT checks in this translation unit (Debug build or VCA_ASSERTS=ON).
 constexpr bool asserts_enabled =  // not inline: may differ between translation units
 #if defined(VCA_ENABLE_ASSERTS)
@@ -36,4 +36,4 @@ constexpr bool asserts_enabled =  // not inline: may differ between translation 
 #else
     false;
 #endif
-}  // namespace vca
+}  // namespace vca::common

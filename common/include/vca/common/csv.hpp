@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace vca {
+namespace vca::common {
 
 struct CsvTable {
   std::vector<std::string> columns;
@@ -28,4 +28,4 @@ CsvTable parse_csv(std::istream& in, const std::string& source);
 /// digits keep 1e-10 relative, far below every tolerance).
 void write_csv(std::ostream& out, const CsvTable& table, int significant_digits = 10);
 
-}  // namespace vca
+}  // namespace vca::common

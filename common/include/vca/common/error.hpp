@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vca {
+namespace vca::common {
 
 /// A problem with user input, located as precisely as the parser allows.
 class InputError : public std::runtime_error {
@@ -44,4 +44,4 @@ inline constexpr int exit_input_error = 2;
 inline constexpr int exit_solver_error = 3;
 inline constexpr int exit_internal_error = 4;
 
-}  // namespace vca
+}  // namespace vca::common

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <string_view>
 
-namespace vca::log {
+namespace vca::common::log {
 enum class Level { Debug = 0, Info = 1, Warn = 2, Error = 3, Quiet = 4 };
 void set_level(Level level);
 Level level();
@@ -21,4 +21,4 @@ template <class... Args>
 void warn(fmt::format_string<Args...> f, Args&&... args) {
   if (level() <= Level::Warn) write(Level::Warn, fmt::format(f, std::forward<Args>(args)...));
 }
-}  // namespace vca::log
+}  // namespace vca::common::log

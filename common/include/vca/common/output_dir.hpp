@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-namespace vca {
+namespace vca::common {
 
 class OutputDir {
  public:
@@ -40,4 +40,4 @@ void write_file_atomic(const std::filesystem::path& path,
 /// Remove staging directories of every OutputDir still alive (for a signal handler's cleanup).
 void remove_all_staging_dirs() noexcept;
 
-}  // namespace vca
+}  // namespace vca::common

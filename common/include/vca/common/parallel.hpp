@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <functional>
 
-namespace vca {
+namespace vca::common {
 
 /// Number of worker threads: VCA_THREADS if set, otherwise std::thread::hardware_concurrency().
 unsigned default_thread_count();
@@ -15,4 +15,4 @@ unsigned default_thread_count();
 /// threads have stopped.
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& body, unsigned threads = 0);
 
-}  // namespace vca
+}  // namespace vca::common

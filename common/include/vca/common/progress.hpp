@@ -6,7 +6,7 @@
 #include <mutex>
 #include <string>
 
-namespace vca {
+namespace vca::common {
 
 class Progress {
  public:
@@ -26,4 +26,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace vca
+}  // namespace vca::common

@@ -4,7 +4,7 @@
 // by these factors (r = r_mm * units::mm); output divides (x / units::mm). Never scale in place.
 #include <numbers>
 
-namespace vca::units {
+namespace vca::common::units {
 inline constexpr double mm = 1e-3;          ///< millimetre [m]
 inline constexpr double mm2 = 1e-6;         ///< square millimetre [m^2]
 inline constexpr double mm3 = 1e-9;         ///< cubic millimetre [m^3]
@@ -15,4 +15,4 @@ inline constexpr double mH = 1e-3;          ///< millihenry [H]
 inline constexpr double gram = 1e-3;        ///< gram [kg]
 inline constexpr double deg = std::numbers::pi / 180.0;  ///< degree [rad]
 inline constexpr double celsius_offset = 273.15;         ///< T[K] = T[C] + 273.15
-}  // namespace vca::units
+}  // namespace vca::common::units

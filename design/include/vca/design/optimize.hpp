@@ -46,7 +46,7 @@ std::string optimize_json_text(const OptimizeResult& res);
 std::vector<unsigned char> pareto_png(const OptimizeResult& res);
 
 /// Stage pareto.csv, optimize.json and pareto.png in @p out under @p prefix (the caller commits).
-void write_optimize_outputs(const OptimizeResult& res, OutputDir& out, const std::string& prefix = "");
+void write_optimize_outputs(const OptimizeResult& res, common::OutputDir& out, const std::string& prefix = "");
 
 // cvca_toml_text(p), the [cvca] section text of a geometry: candidate_geometry.hpp.
 

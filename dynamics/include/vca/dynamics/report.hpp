@@ -20,7 +20,7 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
 
 /// Write sim.csv, sim.json, position.png, control_effort.png, current.png, temperature.png into
 /// @p out under @p prefix (e.g. "simulate/"; staged, the caller commits).
-void write_simulation(OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
+void write_simulation(common::OutputDir& out, const DynamicsParams& p, const ActuatorTables& tables,
                       const SimResult& r, const std::string& prefix = "");
 
 }  // namespace vca::dynamics

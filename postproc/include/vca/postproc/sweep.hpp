@@ -116,14 +116,14 @@ struct SweepResult {
 SweepResult run_sweep(const mesh::Model& model, const SweepOptions& options);
 
 /// table.csv of every row (columns with units: x_mm, I_A, F_lorentz_N, ...; docs/case-format.md).
-CsvTable sweep_table(const SweepResult& r);
+common::CsvTable sweep_table(const SweepResult& r);
 /// The rows of one current only (x strictly increasing, as `vca simulate --tables` reads it).
-CsvTable sweep_table(const SweepResult& r, std::size_t current_index);
+common::CsvTable sweep_table(const SweepResult& r, std::size_t current_index);
 /// sweep.json: case, mesh and solver settings, wall time, per-position Newton iterations, summary.
 std::string sweep_report(const SweepResult& r);  ///< JSON text
 /// `<prefix>table.csv`, `<prefix>sweep.json`, and with several currents also
 /// `<prefix>table_I<k>.csv` (k = 1, 2, ...: one current each, for `vca simulate --tables`).
-void write_sweep_outputs(OutputDir& out, const std::string& prefix, const SweepResult& r);
+void write_sweep_outputs(common::OutputDir& out, const std::string& prefix, const SweepResult& r);
 
 /// Fields of one row for the renderer (needs keep_solutions): recovered nodal |B| (T3.14) and the
 /// flux function r A at every node, and the saturation map (per-element mean |B| in iron).

@@ -37,10 +37,10 @@
 namespace vca::solver {
 
 /// Thrown when Newton does not converge; carries the iteration history.
-class ConvergenceError : public SolverError {
+class ConvergenceError : public common::SolverError {
  public:
   ConvergenceError(const std::string& what, std::vector<NewtonStep> history)
-      : SolverError(what), history_(std::move(history)) {}
+      : common::SolverError(what), history_(std::move(history)) {}
   const std::vector<NewtonStep>& history() const { return history_; }
 
  private:

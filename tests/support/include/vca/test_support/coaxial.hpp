@@ -15,7 +15,7 @@ namespace vca::test {
 ///   M = mu0 sqrt(a b) [(2/k - k) K(k) - (2/k) E(k)],  k^2 = 4 a b / ((a + b)^2 + d^2).
 inline double filament_M(double a, double b, double d) {
   const double k = std::sqrt(4 * a * b / ((a + b) * (a + b) + d * d));
-  return constants::mu0 * std::sqrt(a * b) * ((2 / k - k) * std::comp_ellint_1(k) - 2 / k * std::comp_ellint_2(k));
+  return common::constants::mu0 * std::sqrt(a * b) * ((2 / k - k) * std::comp_ellint_1(k) - 2 / k * std::comp_ellint_2(k));
 }
 
 /// dM/dd of filament_M, differentiated by hand:
@@ -25,7 +25,7 @@ inline double filament_dM_dd(double a, double b, double d) {
   const double S = (a + b) * (a + b) + d * d;
   const double k = std::sqrt(4 * a * b / S), k2 = k * k;
   const double K = std::comp_ellint_1(k), E = std::comp_ellint_2(k);
-  const double dM_dk = constants::mu0 * std::sqrt(a * b) * ((2 - k2) * E / (k2 * (1 - k2)) - 2 * K / k2);
+  const double dM_dk = common::constants::mu0 * std::sqrt(a * b) * ((2 - k2) * E / (k2 * (1 - k2)) - 2 * K / k2);
   return dM_dk * (-d * k / S);
 }
 
