@@ -43,6 +43,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt CONFIG REQUIRED)  # design (front polishing), dynamics (identification)
 
 add_subdirectory(common)
 add_subdirectory(mesh)

@@ -9,6 +9,10 @@
 // 3. Threads: 1 vs 2 evaluation threads, same seed: identical result, time.
 // 4. Kernels: non-dominated sort of 2000 points (3 objectives), 3-D HV of 1000 points.
 // 5. Cross-check against pagmo 2 nsga2 on ZDT1-3 (same operators and settings, 10 seeds).
+// 6. Front polishing (T5.39) after 1.: HV relative to the exact front, solves, evaluations, wall
+//    time with 1 and 2 threads (identical results).
+// 7. pagmo 2 nsga2 on the CVCA problem itself (it refuses constraints: the violation is added to
+//    every objective as a static penalty), the paper's population, 300 and 1000 generations.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +26,7 @@
 
 #include <vca/design/cvca_front.hpp>
 #include <vca/design/cvca_problem.hpp>
+#include <vca/design/front_polish.hpp>
 #include <vca/design/hypervolume.hpp>
 #include <vca/design/nondominated.hpp>
 #include <vca/design/nsga2.hpp>
@@ -165,6 +170,63 @@ void pagmo_cross_check() {
   }
 }
 
+
+void polish_runs(int seeds) {
+  const CvcaProblem p(paper_spec(), CvcaBounds{});
+  const double exact = hypervolume(cvca_reference_front(p.spec(), p.bounds(), p.limits(), 20000), {50e-3, 50e-3, 50e-3});
+  std::printf("\n6. front polishing after 1. (COBYLA, 400 evaluations per solve)\n");
+  std::printf("%6s %10s %10s %8s %8s %8s %12s %10s %10s %9s\n", "seed", "nsga_s", "HV_nsga", "HV_pol", "points",
+              "solves", "evaluations", "pol_1th_s", "pol_2th_s", "same");
+  for (int seed = 1; seed <= seeds; ++seed) {
+    auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_nsga2(p, paper_options(static_cast<std::uint64_t>(seed)));
+    const double tn = seconds_since(t0);
+    FrontPolishOptions po;
+    po.threads = 1;
+    t0 = std::chrono::steady_clock::now();
+    const auto a = polish_front(p, r, r.front, po);
+    const double t1 = seconds_since(t0);
+    po.threads = 2;
+    t0 = std::chrono::steady_clock::now();
+    const auto b = polish_front(p, r, r.front, po);
+    const double t2 = seconds_since(t0);
+    std::printf("%6d %10.3f %10.5f %8.5f %8zu %8zu %12zu %10.3f %10.3f %9s\n", seed, tn, r.hv_history.back() / exact,
+                hypervolume(a.f, {50e-3, 50e-3, 50e-3}) / exact, a.f.size() / 3, a.solves, a.evaluations, t1, t2,
+                a.x == b.x && a.f == b.f ? "yes" : "NO");
+  }
+}
+
+// pagmo's nsga2 takes unconstrained problems only: the CVCA problem with its violation v (T5.19)
+// added to every objective, f_k + 10 v [m] (v is normalised; 10 m dwarfs any feasible f).
+struct PenalisedCvca {
+  const CvcaProblem* p = nullptr;
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    double f[3], g[6];
+    const double v = std::max(0.0, p->evaluate_constraints(x.data(), f, g));
+    return {f[0] + 10 * v, f[1] + 10 * v, f[2] + 10 * v};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {p->lower(), p->upper()}; }
+  pagmo::vector_double::size_type get_nobj() const { return 3; }
+};
+
+void pagmo_cvca() {
+  const CvcaProblem p(paper_spec(), CvcaBounds{});
+  const double exact = hypervolume(cvca_reference_front(p.spec(), p.bounds(), p.limits(), 20000), {50e-3, 50e-3, 50e-3});
+  std::printf("\n7. pagmo 2 nsga2 on the CVCA problem (static penalty, pop 1000, p_c 0.75, eta 20/20, p_m 1/4)\n");
+  for (unsigned gens : {300u, 1000u}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    pagmo::population pop{pagmo::problem{PenalisedCvca{&p}}, 1000, 1u};
+    pop = pagmo::algorithm{pagmo::nsga2(gens, 0.75, 20., 0.25, 20., 1u)}.evolve(pop);
+    const double t = seconds_since(t0);
+    std::vector<double> f;
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      double fi[3], g[6];
+      if (p.evaluate_constraints(pop.get_x()[i].data(), fi, g) <= 1e-6) f.insert(f.end(), {fi[0], fi[1], fi[2]});
+    }
+    std::printf("   %4u generations: %.2f s, HV/exact %.4f (%zu feasible members)\n", gens, t,
+                hypervolume(f, {50e-3, 50e-3, 50e-3}) / exact, f.size() / 3);
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -173,10 +235,12 @@ int main(int argc, char** argv) {
   if (args.has(1) && args.str(1) != "quick") args.fail("unknown argument '{}'", args.str(1));
   const bool quick = args.has(1);
   paper_runs(5);
+  polish_runs(5);
   if (quick) return 0;
   long_run();
   threads();
   kernels();
   pagmo_cross_check();
+  pagmo_cvca();
   return 0;
 }

@@ -1,7 +1,6 @@
 # vca_dynamics: the time-domain multi-physics actuator model of the paper's section 5 (servo
 # amplifier, coil, mover with end stops, coil temperature, digital lead controller), its RODAS
 # integrator, step metrics, G(s) identification (NLopt, private) and PNG line plots (vca_plot).
-find_package(NLopt CONFIG REQUIRED)
 
 vca_add_module(dynamics
   SOURCES src/pchip.cpp src/tables.cpp src/thermal.cpp src/amplifier.cpp src/signal.cpp

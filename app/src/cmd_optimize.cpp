@@ -47,8 +47,14 @@ void register_optimize(CLI::App& app, Action& action) {
       fmt::print("optimize: {} generations, {} evaluations, {:.2f} s, {} ({})\n", res.nsga.generations,
                  res.nsga.evaluations, res.wall_s, res.nsga.converged ? "converged" : "not converged",
                  res.nsga.stop_reason);
-      fmt::print("  front: {} designs, hypervolume {:.6g} mm^3 = {:.2f} % of the exact front's\n", res.front.size(),
-                 res.nsga.hv_history.back() / common::units::mm3, 100.0 * res.nsga.hv_history.back() / res.hv_analytic);
+      if (res.polish)
+        fmt::print("  front: {} designs, hypervolume {:.6g} mm^3 = {:.2f} % of the exact front's "
+                   "(NSGA-II {:.2f} %, polished in {:.2f} s: {} solves)\n",
+                   res.front.size(), res.hv_front / common::units::mm3, 100.0 * res.hv_front / res.hv_analytic,
+                   100.0 * res.nsga.hv_history.back() / res.hv_analytic, res.polish_wall_s, res.polish->solves);
+      else
+        fmt::print("  front: {} designs, hypervolume {:.6g} mm^3 = {:.2f} % of the exact front's\n", res.front.size(),
+                   res.hv_front / common::units::mm3, 100.0 * res.hv_front / res.hv_analytic);
       fmt::print("  selected: r = {:.2f}, g = {:.2f}, r_m = {:.2f} mm (B_g {:.3f} T, J {:.2f} A/mm^2, P {:.1f} W)\n",
                  d.r / common::units::mm, d.g / common::units::mm, d.r_m / common::units::mm, d.var.B_g, d.var.J / common::units::A_per_mm2, d.P);
       fmt::print("  rounded:  r = {:.0f}, g = {:.0f}, r_m = {:.0f}, l_m = {:.0f}, l = {:.0f} mm, J = {:.1f} A/mm^2 "

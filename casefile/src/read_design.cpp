@@ -128,6 +128,11 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   s.nsga.mutation_probability = t.get_nonnegative("mutation_probability", 0.25);
   if (s.nsga.mutation_probability > 1) t.fail("mutation_probability", "must lie in [0, 1]");
   s.nsga.threads = 1;  // the model costs ~50 ns per design: threads would only add overhead
+  // Front polishing (T5.39): a solve costs ~0.5 ms, so its solves run on all cores.
+  s.polish = t.get_bool("polish", false);
+  s.polish_options.evaluations_per_solve = read_count(t, "polish_evaluations", 400, 10);
+  s.polish_options.constraint_tolerance = s.nsga.constraint_tolerance;
+  s.polish_options.threads = 0;
 
   // Region of interest and hypervolume reference.
   const auto lim = read_triple_mm(t, "objective_max_mm", {50e-3, 50e-3, 50e-3});

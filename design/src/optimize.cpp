@@ -37,7 +37,6 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
   const CvcaProblem problem(s.spec, s.bounds, s.limits);
   const auto t0 = std::chrono::steady_clock::now();
   res.nsga = run_nsga2(problem, s.nsga, observer);
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const auto& nr = res.nsga;
   if (nr.front.empty())
@@ -46,10 +45,26 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
         "violation {:.3g}. Check the ranges, F_N, P_max_W and objective_max_mm in [design] of {}",
         nr.generations, nr.evaluations, *std::min_element(nr.violation.begin(), nr.violation.end()), s.file));
 
-  // Rows: the feasible non-dominated members, sorted by g (then r, r_m), exact duplicates of the
-  // objective vector dropped.
-  std::vector<std::size_t> idx = nr.front;
-  auto obj = [&](std::size_t i, int k) { return nr.f[i * 3 + static_cast<std::size_t>(k)]; };
+  // The front: NSGA-II's feasible non-dominated members, or their polished set (T5.39).
+  std::vector<double> fx, ff;
+  if (s.polish) {
+    const auto tp = std::chrono::steady_clock::now();
+    res.polish = polish_front(problem, nr, nr.front, s.polish_options);
+    res.polish_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+    fx = res.polish->x;
+    ff = res.polish->f;
+  } else {
+    for (std::size_t i : nr.front) {
+      fx.insert(fx.end(), nr.x.begin() + static_cast<std::ptrdiff_t>(i * 4), nr.x.begin() + static_cast<std::ptrdiff_t>(i * 4 + 4));
+      ff.insert(ff.end(), nr.f.begin() + static_cast<std::ptrdiff_t>(i * 3), nr.f.begin() + static_cast<std::ptrdiff_t>(i * 3 + 3));
+    }
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Rows: sorted by g (then r, r_m), exact duplicates of the objective vector dropped.
+  std::vector<std::size_t> idx(ff.size() / 3);
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  auto obj = [&](std::size_t i, int k) { return ff[i * 3 + static_cast<std::size_t>(k)]; };
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
     for (int k : {1, 0, 2})
       if (obj(a, k) != obj(b, k)) return obj(a, k) < obj(b, k);
@@ -62,7 +77,7 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
             idx.end());
   std::vector<double> f;
   for (std::size_t i : idx) {
-    const DesignVariables v = apply_family_rule(s, CvcaProblem::variables(&nr.x[i * 4]));
+    const DesignVariables v = apply_family_rule(s, CvcaProblem::variables(&fx[i * 4]));
     ParetoRow row;
     row.design = evaluate_circuit(s.spec, v);
     row.stator = size_stator(s, geometry_of(row.design), stator_flux(s, row.design.r_m, s.spec.B_m), false);
@@ -72,6 +87,7 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
 
   const std::vector<double> ref = s.nsga.hv_reference;
   res.hv_analytic = hypervolume(cvca_reference_front(s.spec, s.bounds, s.limits, analytic_samples), ref);
+  res.hv_front = hypervolume(ff, ref);
   const double final_hv = nr.hv_history.back();
   for (std::size_t k = 0; k < nr.hv_history.size(); ++k)
     if (nr.hv_history[k] >= 0.999 * final_hv) {
@@ -173,7 +189,10 @@ std::string optimize_json_text(const OptimizeResult& res) {
   nlohmann::json j;
   j["generations"] = nr.generations;
   j["evaluations"] = nr.evaluations;
+  // "hypervolume", its ratio and history: NSGA-II's own front; "front_*": the front written to
+  // pareto.csv (polished when "polish" is present, T5.39).
   j["hypervolume"] = nr.hv_history.back() / mm3;
+  j["front_hypervolume"] = res.hv_front / mm3;
   j["hypervolume_unit"] = "mm^3";
   std::vector<double> hist;
   for (double h : nr.hv_history) hist.push_back(h / mm3);
@@ -188,6 +207,19 @@ std::string optimize_json_text(const OptimizeResult& res) {
   j["hv_reference_mm"] = {s.nsga.hv_reference[0] / mm, s.nsga.hv_reference[1] / mm, s.nsga.hv_reference[2] / mm};
   j["hypervolume_analytic_front"] = res.hv_analytic / mm3;
   j["hypervolume_ratio_to_analytic"] = res.hv_analytic > 0 ? nr.hv_history.back() / res.hv_analytic : 0.0;
+  j["front_hypervolume_ratio_to_analytic"] = res.hv_analytic > 0 ? res.hv_front / res.hv_analytic : 0.0;
+  if (res.polish) {
+    const auto& p = *res.polish;
+    j["polish"] = {{"method", "augmented achievement scalarisation per point, continuation at the ends, gap filling (COBYLA, T5.39)"},
+                   {"solves", p.solves},
+                   {"evaluations", p.evaluations},
+                   {"improved", p.improved},
+                   {"extended", p.extended},
+                   {"inserted", p.inserted},
+                   {"failed", p.failed},
+                   {"evaluations_per_solve", res.settings.polish_options.evaluations_per_solve},
+                   {"wall_s", res.polish_wall_s}};
+  }
   j["generations_to_99_9_percent_hv"] = res.generations_to_999;
   j["evaluations_to_99_9_percent_hv"] = res.evaluations_to_999;
 

@@ -107,6 +107,34 @@ TEST(OptimizeOutputs, JsonHasTheContractKeys) {
   EXPECT_NEAR(j["table3"]["B_g_T_from_ampere_eq5"].get<double>(), 7.2, 0.01);
 }
 
+// Polishing on (T5.39): pareto.csv rows come from the polished set; optimize.json keeps NSGA-II's
+// own hypervolume under its contract keys and adds the written front's and the polish counts.
+TEST(OptimizeOutputs, PolishedFrontIsReportedBesideNsga) {
+  DesignSettings s = small_settings();
+  s.polish = true;
+  s.polish_options.evaluations_per_solve = 200;
+  const auto r = run_optimize(s);
+  ASSERT_TRUE(r.polish);
+  const auto j = nlohmann::json::parse(optimize_json_text(r));
+  EXPECT_DOUBLE_EQ(j["hypervolume"].get<double>(), r.nsga.hv_history.back() / 1e-9);
+  EXPECT_DOUBLE_EQ(j["front_hypervolume"].get<double>(), r.hv_front / 1e-9);
+  EXPECT_GE(j["front_hypervolume"].get<double>(), j["hypervolume"].get<double>());
+  EXPECT_LE(j["front_hypervolume"].get<double>(), j["hypervolume_analytic_front"].get<double>() * (1 + 1e-4));
+  EXPECT_NEAR(j["front_hypervolume_ratio_to_analytic"].get<double>(), r.hv_front / r.hv_analytic, 1e-12);
+  for (const char* k : {"method", "solves", "evaluations", "improved", "extended", "inserted", "failed",
+                        "evaluations_per_solve", "wall_s"})
+    EXPECT_TRUE(j["polish"].contains(k)) << k;
+  EXPECT_EQ(j["polish"]["evaluations_per_solve"].get<std::size_t>(), 200u);
+  // Every row is feasible and the rows are the polished points (distinct objective vectors).
+  EXPECT_GT(r.front.size(), 0u);
+  EXPECT_LE(r.front.size(), r.polish->f.size() / 3);
+  for (const auto& row : r.front) EXPECT_LE(row.design.violation, 1e-6);
+  // Without polishing the written front is NSGA-II's.
+  const auto j0 = nlohmann::json::parse(optimize_json_text(result()));
+  EXPECT_FALSE(j0.contains("polish"));
+  EXPECT_DOUBLE_EQ(j0["front_hypervolume"].get<double>(), j0["hypervolume"].get<double>());
+}
+
 TEST(OptimizeOutputs, PngShowsTheFront) {
   const auto png = pareto_png(result());
   int w = 0, h = 0, n = 0;

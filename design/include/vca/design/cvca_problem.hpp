@@ -36,6 +36,11 @@ class CvcaProblem : public MooProblem {
   /// f = (r, g, r_m) [m]; returns the violation (T5.19) plus the region-of-interest part
   /// sum_k max(0, (f_k - f_k,max) / 1 mm) (T5.19a).
   double evaluate(const double* x, double* f) const override;
+  /// g6 P/P_max - 1, g7 (r_m - r)/L0, g8 (c - g)/L0, the region of interest (f_k - f_k,max)/L0
+  /// (T5.19, T5.19a); an undefined design (a variable <= 0, g <= c or r_m <= 0) gets its total
+  /// violation in every entry.
+  std::size_t n_constraints() const override { return 6; }
+  double evaluate_constraints(const double* x, double* f, double* g) const override;
 
   /// x = (B_g [T], J [A/m^2], l_m [m], l [m]).
   static DesignVariables variables(const double* x) { return {x[0], x[1], x[2], x[3]}; }

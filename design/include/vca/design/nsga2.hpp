@@ -27,6 +27,15 @@ class MooProblem {
   /// Must be thread-safe (called concurrently for different x). For infeasible x the objectives
   /// may be anything; for feasible x they must be finite.
   virtual double evaluate(const double* x, double* f) const = 0;
+  /// The constraints one by one, for local solvers that model each (front_polish.hpp):
+  /// n_constraints() values g_j(x), feasible when all are <= 0. Default: one, the total violation
+  /// of evaluate(). Returns evaluate()'s violation; writes the objectives to @p f as evaluate().
+  virtual std::size_t n_constraints() const { return 1; }
+  virtual double evaluate_constraints(const double* x, double* f, double* g) const {
+    const double v = evaluate(x, f);
+    g[0] = v;
+    return v;
+  }
 };
 
 struct Nsga2Options {

@@ -3,12 +3,14 @@
 // final non-dominated set into designs (family rule, stator sizing), select one, round it for
 // manufacture, convert it to a [cvca] geometry and write pareto.csv, optimize.json, pareto.png.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <vca/common/output_dir.hpp>
 #include <vca/design/candidate.hpp>
 #include <vca/design/candidate_geometry.hpp>
+#include <vca/design/front_polish.hpp>
 #include <vca/design/nsga2.hpp>
 #include <vca/design/paper_check.hpp>
 #include <vca/design/settings.hpp>
@@ -24,6 +26,9 @@ struct ParetoRow {
 struct OptimizeResult {
   DesignSettings settings;
   Nsga2Result nsga;
+  std::optional<FrontPolishResult> polish;  ///< when settings.polish (T5.39)
+  double hv_front = 0;                   ///< HV of the front written (polished or NSGA-II's) [m^3]
+  double polish_wall_s = 0;              ///< polishing wall time [s]
   std::vector<ParetoRow> front;          ///< feasible non-dominated designs, sorted by g, no duplicates
   double hv_analytic = 0;                ///< HV of the exact front (T5.29) [m^3]
   std::size_t generations_to_999 = 0;    ///< first generation with HV >= 99.9 % of the final HV
@@ -34,7 +39,7 @@ struct OptimizeResult {
   mesh::CvcaParams cvca;                 ///< the selected design as a [cvca] geometry (candidate_geometry)
   std::vector<std::string> cvca_warnings; ///< the candidate mapping's warnings for it
   Table3Check table3;
-  double wall_s = 0;                     ///< optimiser wall time [s]
+  double wall_s = 0;                     ///< optimiser wall time [s] (NSGA-II and polishing)
 };
 
 /// Run the optimisation. Throws SolverError if no feasible design is found.

@@ -9,6 +9,7 @@
 
 #include <vca/design/circuit.hpp>
 #include <vca/design/cvca_problem.hpp>
+#include <vca/design/front_polish.hpp>
 #include <vca/design/nsga2.hpp>
 #include <vca/mesh/cvca.hpp>
 #include <vca/mesh/material_spec.hpp>
@@ -39,6 +40,10 @@ struct DesignSettings {
   CvcaBounds bounds;              ///< Table 1
   ObjectiveLimits limits;         ///< region of interest (T5.19a)
   Nsga2Options nsga;              ///< Table 2 (+ hv_reference [m])
+  /// Polish NSGA-II's last front onto the Pareto front (T5.39); [design] polish (off by default
+  /// until its cost is below a second: it moves the knee selection), polish_evaluations.
+  bool polish = false;
+  FrontPolishOptions polish_options;
   std::string magnet_material = "ndfeb_n42";
   MagnetLine line;                ///< the magnet's demagnetisation line
   bool working_point_from_line = true;  ///< false: H_m_kA_per_m / B_m_T given in the case
