@@ -60,3 +60,9 @@ add_executable(bench_verify bench_verify.cpp)
 target_link_libraries(bench_verify PRIVATE vca::design vca::casefile)
 target_compile_definitions(bench_verify PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vca_set_warnings(bench_verify)
+
+# report.html (issue 16): build + write for a run directory, target < 1 s for the main job.
+#   ./build/bench/bench_report [DIR] [repeats]
+add_executable(bench_report bench_report.cpp)
+target_link_libraries(bench_report PRIVATE vca::report)
+vca_set_warnings(bench_report)

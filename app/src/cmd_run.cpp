@@ -3,15 +3,18 @@
 //   mesh/      CGAL mesh at the case's coil position, as `vca mesh` (mesh.vtu, mesh.json)
 //   solve/     nonlinear solve at that position on the sweep's mesh (solution.vtu, solve.json)
 //   render/    images of that solution (flux_density.png, flux_density_mirror.png, saturation.png,
-//              render.json)
+//              render.json); render/worst/ the same (no mirror) at the sweep's worst position for
+//              saturation, when that is not x
 //   sweep/     K(x)/L(x) sweep over the stroke (table.csv, sweep.json)
 //   simulate/  time-domain model driven by sweep/table.csv, if the case has [dynamics]
 //              (sim.csv, sim.json, position/control_effort/current/temperature.png)
 //   optimize/  NSGA-II on the analytic model, if the case has a [design] section
-// and run.json, a summary of every stage. Nothing is written unless every stage succeeds.
+// and run.json, a summary of every stage, and last report.html, the design-review document built
+// from those files (vca::report, issue 16). Nothing is written unless every stage succeeds.
 #include "commands.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include <vca/common/output_dir.hpp>
 #include <vca/common/progress.hpp>
@@ -25,6 +28,10 @@
 #include <vca/dynamics/simulate.hpp>
 #include <vca/dynamics/tables.hpp>
 #include <vca/postproc/sweep.hpp>
+#include <vca/postproc/sweep_plots.hpp>
+#include <vca/common/parallel.hpp>
+#include <vca/report/report.hpp>
+#include <vca/report/sha256.hpp>
 #include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/mesh/vtu.hpp>
@@ -56,6 +63,11 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   nlohmann::ordered_json summary;
   summary["case"] = c.model.name;
   summary["case_file"] = case_file;
+  summary["provenance"] = {{"vca_version", report::vca_version()},
+                           {"git_hash", report::git_hash()},
+                           {"case_sha256", report::sha256_file(case_file)},
+                           {"started_utc", report::utc_now()},
+                           {"threads", common::default_thread_count()}};
   const double x = c.default_x();
   // Every section is read before any work, so that a bad key fails at once (exit 2).
   const RenderSettings render_settings = c.render;
@@ -73,7 +85,10 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
     out.write_text("mesh/mesh.json", mesh_report(c, pb, m, ms, x).dump(2) + "\n");
     fmt::print("[mesh]     {} triangles, {} nodes (P{}), min angle {:.2f} deg\n", ms.triangles, ms.nodes, m.order,
                ms.min_angle_deg);
-    summary["mesh"] = {{"triangles", ms.triangles}, {"nodes", ms.nodes}, {"min_angle_deg", ms.min_angle_deg}};
+    summary["mesh"] = {{"triangles", ms.triangles},
+                       {"nodes", ms.nodes},
+                       {"min_angle_deg", ms.min_angle_deg},
+                       {"wall_s", seconds_since(t0)}};
   }
   // [2] the nonlinear solve at the case's position: postproc::solve_at, the sweep's problem, mesh
   // and sequence, so that solve.json and sweep/table.csv agree at x (issue 11.3).
@@ -106,6 +121,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   t0 = std::chrono::steady_clock::now();
   const postproc::SweepResult sweep = postproc::run_sweep(c.model, casefile::sweep_options(c));
   postproc::write_sweep_outputs(out, "sweep/", sweep);
+  postproc::write_sweep_plots(out, "sweep/", sweep, casefile::sweep_plot_options(c));
   const auto sweep_json = nlohmann::ordered_json::parse(postproc::sweep_report(sweep));
   {
     double Kmin = 1e300, Kmax = -1e300, Lmin = 1e300, Lmax = -1e300;
@@ -126,6 +142,24 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                         {"L_inc_max_mH", Lmax / common::units::mH},
                         {"summary", sweep_json["summary"]},
                         {"wall_s", seconds_since(t0)}};
+  }
+  // [3b] images at the sweep's worst position for saturation (sweep.json's verdict picks it), if
+  // that is not the case's x: render/worst/ (the report shows both, issue 16). One more solve.
+  if (const auto& wx = sweep_json["saturation"]["verdict"]["worst_x_mm"]; wx.is_number()) {
+    const double xw = wx.get<double>() * common::units::mm;
+    if (std::abs(xw - x) > 1e-9) {
+      t0 = std::chrono::steady_clock::now();
+      RenderSettings ws = render_settings;
+      ws.mirror_image = false;
+      const SolveRun wrun = run_solve(c, xw);
+      const auto wj = write_render_outputs(out, "render/worst/", c, wrun, ws);
+      fmt::print("[render]   worst position x = {:.1f} mm: render/worst/ ({})\n", xw / common::units::mm,
+                 saturation_verdict_text(wrun.at.row.sat));
+      summary["render"]["worst"] = {{"x_mm", xw / common::units::mm},
+                                    {"files", wj["files"]},
+                                    {"saturation", wj["saturation"]},
+                                    {"wall_s", seconds_since(t0)}};
+    }
   }
 
   // [4] the time-domain model driven by the sweep's table (one current: the first).
@@ -187,6 +221,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
       postproc::SweepOptions rso = casefile::sweep_options(c);
       const postproc::SweepResult rs = postproc::run_sweep(rec, rso);
       postproc::write_sweep_outputs(out, "recommended/sweep/", rs);
+      postproc::write_sweep_plots(out, "recommended/sweep/", rs, casefile::sweep_plot_options(c));
       out.write_text("recommended/cvca.toml", "[case]\nname = \"" + rec.name + "\"\n\n" +
                                                   design::cvca_toml_text(cand.geometry.cvca));
       if (dyn_params) {
@@ -223,6 +258,20 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
     summary["verify_case"]["wall_s"] = seconds_since(t1);
   }
 
+  // [8] report.html from the staged files (run.json first, so that it has every stage), then
+  // run.json again with the report's own wall time.
+  summary["wall_s"] = seconds_since(t_all);
+  out.write_text("run.json", summary.dump(2) + "\n");
+  {
+    report::ReportOptions ro;
+    ro.dir_name = out.final_dir().filename().string();
+    const report::ReportResult rep = report::build_report(out.staged("."), ro);
+    out.write_text("report.html", rep.html);
+    summary["report"] = {{"file", "report.html"}, {"images", rep.images.size()}, {"bytes", rep.html.size()},
+                         {"wall_s", rep.wall_s}};
+    fmt::print("[report]   report.html: {} images, {:.1f} MB, {:.2f} s\n", rep.images.size(),
+               static_cast<double>(rep.html.size()) / 1e6, rep.wall_s);
+  }
   summary["wall_s"] = seconds_since(t_all);
   out.write_text("run.json", summary.dump(2) + "\n");
   out.commit();

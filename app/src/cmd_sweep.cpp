@@ -1,8 +1,9 @@
 // vca sweep CASE [-o DIR] [--currents A,...] [--threads N] [--render [--size WxH] [--window ...]]:
 // the K(x)/L(x) sweep (issue 4): force three ways, flux linkage, inductance two ways, k_B,
-// saturation and the magnet's operating point at every position (and current); table.csv and
-// sweep.json. With --render also frames/frame_NNNN.png, one flux-density image per position on
-// common scales, and frames/frames.json (issue 5, sweep_frames.hpp).
+// saturation and the magnet's operating point at every position (and current); table.csv,
+// sweep.json and the charts of sweep_plots.hpp (force.png, force_constant.png, ...). With
+// --render also frames/frame_NNNN.png, one flux-density image per position on common scales,
+// and frames/frames.json (issue 5, sweep_frames.hpp).
 #include "commands.hpp"
 
 #include <optional>
@@ -13,6 +14,7 @@
 #include <vca/common/units.hpp>
 #include <vca/casefile/case.hpp>
 #include <vca/postproc/sweep.hpp>
+#include <vca/postproc/sweep_plots.hpp>
 
 #include <fmt/format.h>
 
@@ -61,6 +63,7 @@ void register_sweep(CLI::App& app, Action& action) {
       const postproc::SweepResult r = postproc::run_sweep(c.model, so);
       common::OutputDir out(o->out);
       postproc::write_sweep_outputs(out, "", r);
+      postproc::write_sweep_plots(out, "", r, casefile::sweep_plot_options(c));
       std::string frames;
       if (rs) {
         const auto j = write_sweep_frames(out, "", c, r, *rs);

@@ -23,5 +23,6 @@ void register_identify(CLI::App& app, Action& action);  // cmd_identify.cpp (iss
 void register_render(CLI::App& app, Action& action);    // cmd_render.cpp (issue 5)
 void register_sweep(CLI::App& app, Action& action);     // cmd_sweep.cpp (issue 4)
 void register_verify(CLI::App& app, Action& action);    // cmd_verify.cpp (issue 12)
+void register_report(CLI::App& app, Action& action);    // cmd_report.cpp (issue 16)
 
 }  // namespace vca::app

@@ -7,6 +7,9 @@
 #include <vca/common/error.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
+#include <vca/report/report.hpp>
+
+#include <fmt/format.h>
 
 #include "commands.hpp"
 
@@ -23,7 +26,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vca: axisymmetric magnetostatic FEA and design verification for cylindrical "
                "voice-coil actuators"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "vca 0.1.0");
+  app.set_version_flag("--version", fmt::format("vca {} ({})", vca::report::vca_version(), vca::report::git_hash()));
   bool quiet = false, verbose = false;
   app.add_flag("-q,--quiet", quiet, "Only print errors");
   app.add_flag("-v,--verbose", verbose, "Print debug messages");
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
   vca::app::register_simulate(app, action);
   vca::app::register_identify(app, action);
   vca::app::register_render(app, action);
+  vca::app::register_report(app, action);
 
   try {
     app.parse(argc, argv);

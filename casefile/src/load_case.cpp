@@ -70,6 +70,12 @@ design::VerifyOptions verify_options(const Case& c) {
   return o;
 }
 
+postproc::SweepPlotOptions sweep_plot_options(const Case& c) {
+  postproc::SweepPlotOptions o;
+  if (c.design) o.F_required = c.design->spec.F;
+  return o;
+}
+
 postproc::SweepOptions sweep_options(const Case& c) {
   postproc::SweepOptions o;
   o.x = c.sweep.x;

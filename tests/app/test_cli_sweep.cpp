@@ -1,6 +1,7 @@
 // `vca sweep` (issue 4): table.csv and sweep.json on a reduced paper case, read back by
 // `vca simulate --tables` (the dynamics stage consumes the sweep's table); strict [postproc].
 // `vca sweep --render` (issue 5): one frame per position on common scales, frames.json.
+// The charts (issue 16) and `vca report` on a sweep directory.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -206,4 +207,33 @@ TEST(CliSweep, BadRenderOptionsExitTwoAndWriteNothing) {
     EXPECT_NE(r.output.find(named), std::string::npos) << opt << ": " << r.output;
     expect_no_output(dir);
   }
+}
+
+// Issue 16: the sweep's charts beside table.csv, and `vca report` on a sweep directory alone.
+TEST(CliSweep, WritesChartsAndVcaReportReadsTheDirectory) {
+  const auto file = reduced_case("cli_sweep_report.toml");
+  const auto dir = fresh_dir("cli_sweep_report");
+  const auto r = run_vca("sweep " + file.string() + " -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* png : {"force.png", "force_constant.png", "inductance.png", "iron_saturation.png", "magnet.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / png)) << png;
+  const auto rep = run_vca("report " + dir.string());
+  ASSERT_EQ(rep.code, 0) << rep.output;
+  std::ifstream in(dir / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), {});
+  for (const char* png : {"force.png", "force_constant.png", "inductance.png", "iron_saturation.png", "magnet.png"})
+    EXPECT_NE(html.find(std::string("data-src=\"") + png + "\""), std::string::npos) << png;
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+}
+
+TEST(CliSweep, VcaReportOnADirectoryWithoutOutputsExitsTwoAndWritesNothing) {
+  const auto dir = fresh_dir("cli_report_empty");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "notes.txt") << "not a vca output\n";
+  const auto r = run_vca("report " + dir.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("no vca output found"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.html"));
+  const auto m = run_vca("report " + (dir / "missing").string());
+  EXPECT_EQ(m.code, 2) << m.output;
 }

@@ -19,6 +19,7 @@
 #include <vca/mesh/model.hpp>
 #include <vca/postproc/postproc_options.hpp>
 #include <vca/postproc/sweep.hpp>
+#include <vca/postproc/sweep_plots.hpp>
 #include <vca/render/plot.hpp>
 #include <vca/solver/solver_options.hpp>
 
@@ -73,6 +74,9 @@ dynamics::DynamicsParams read_dynamics_file(const std::filesystem::path& file);
 
 /// Sweep options from the case: its positions, currents, [solver] and [postproc].
 postproc::SweepOptions sweep_options(const Case& c);
+/// Sweep chart options from the case: the force requirement F_N of its own [design] section (none
+/// without one: a default requirement is not the case's).
+postproc::SweepPlotOptions sweep_plot_options(const Case& c);
 
 /// Verification options from the case: [solver], [postproc], its materials, [mesh] and
 /// [boundary] as written, the requirement F_N and P_max_W of design_settings(c).
