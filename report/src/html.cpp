@@ -63,7 +63,13 @@ std::string num(double v, int digits) {
     // Fixed notation with `digits` significant digits.
     const int lead = static_cast<int>(std::floor(std::log10(a)));
     const int dec = std::max(0, digits - 1 - lead);
-    return fmt::format("{:.{}f}", v, dec);
+    // Trailing zeros dropped (0.1000 -> 0.1, 1.800 -> 1.8): the digits shown are the value's.
+    std::string t = fmt::format("{:.{}f}", v, dec);
+    if (t.find('.') != std::string::npos) {
+      t.erase(t.find_last_not_of('0') + 1);
+      if (t.back() == '.') t.pop_back();
+    }
+    return t;
   }
   return fmt::format("{:.{}e}", v, digits - 1);
 }

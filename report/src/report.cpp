@@ -1,5 +1,6 @@
 // report.html: the sections of sections.cpp in one page, with a print style sheet (A4, figures
-// kept whole, a page break before each major section).
+// kept whole, a page break before each section after the verdicts: page 1 is the case and its
+// verdicts).
 #include <vca/report/report.hpp>
 
 #include <chrono>
@@ -66,7 +67,7 @@ code { font-size: 8.5pt; word-break: break-all; }
 @media print {
   body { max-width: none; margin: 0; padding: 0; font-size: 9.5pt; }
   section { break-before: page; }
-  section#case { break-before: auto; }
+  section#case, section#verdicts { break-before: auto; }  /* page 1: the case and its verdicts */
   h2, h3 { break-after: avoid; }
   figure, tr, .verdicts { break-inside: avoid; }
   figure { flex: 1 1 46%; }

@@ -235,13 +235,14 @@ TEST_F(BrowserReport, PrintsToPdfWithASanePageCount) {
       << err_of("pdf");
   const std::string bytes = read(pdf);
   ASSERT_EQ(bytes.rfind("%PDF-", 0), 0u) << "not a PDF";
-  // Pages are the objects of /Type /Page (not /Pages). Ten sections, each from a new page in
-  // print: at least 10; the figures two per row: not more than 40.
+  // Pages are the objects of /Type /Page (not /Pages). Ten sections, the eight after the
+  // verdicts each from a new page in print: at least 9; the figures two per row: not more than
+  // 40.
   std::size_t pages = 0;
   for (const std::string key : {"/Type /Page", "/Type/Page"})
     for (auto p = bytes.find(key); p != std::string::npos; p = bytes.find(key, p + 1))
       pages += p + key.size() < bytes.size() && bytes[p + key.size()] != 's' ? 1 : 0;
-  EXPECT_GE(pages, 10u);
+  EXPECT_GE(pages, 9u);
   EXPECT_LE(pages, 40u);
   RecordProperty("pdf_pages", static_cast<int>(pages));
   std::printf("report.pdf: %zu pages, %zu bytes\n", pages, bytes.size());

@@ -116,7 +116,7 @@ TEST(Report, EverySectionInOrderAndImagesAtTheirSize) {
   EXPECT_NE(html.find("paper&lt;cvca&gt;"), std::string::npos);
   EXPECT_EQ(html.find("paper<cvca>"), std::string::npos);
   EXPECT_NE(html.find("10.48"), std::string::npos);           // F_min_N of the verdict
-  EXPECT_NE(html.find("11.20"), std::string::npos);           // table.csv at x = 0
+  EXPECT_NE(html.find("<td>11.2</td>"), std::string::npos);   // table.csv at x = 0 (4 digits, 11.20)
   EXPECT_NE(html.find(std::string(64, 'a')), std::string::npos);  // recorded case SHA-256
   EXPECT_NE(html.find("<strong>none</strong>"), std::string::npos);  // nothing recommended
   EXPECT_NE(html.find("<span class=\"fail\">FAIL</span>"), std::string::npos);
@@ -145,7 +145,7 @@ TEST(Report, UnreadableJsonIsANoteNotAnError) {
   put(d / "sim.json", R"({"rise_time_s": 0.18})");
   const report::ReportResult r = report::build_report(d);
   EXPECT_NE(r.html.find("sweep.json: not readable as JSON"), std::string::npos);
-  EXPECT_NE(r.html.find("0.1800"), std::string::npos);
+  EXPECT_NE(r.html.find("<td>0.18</td>"), std::string::npos);
 }
 
 TEST(Report, BadDirectoryIsInputErrorAndWritesNothing) {

@@ -59,7 +59,9 @@ TEST(Html, EscapesAndNumbers) {
   EXPECT_EQ(html::num(15.0), "15");  // whole numbers as written
   EXPECT_EQ(html::num(-710.0), "-710");
   const nlohmann::json j = {{"a", {{"b", {1, 2.5}}}}, {"s", "x<y"}, {"n", nullptr}, {"t", true}};
-  EXPECT_EQ(html::num(html::at(j, "/a/b/1")), "2.500");
+  EXPECT_EQ(html::num(html::at(j, "/a/b/1")), "2.5");  // trailing zeros dropped
+  EXPECT_EQ(html::num(0.1), "0.1");
+  EXPECT_EQ(html::num(-0.57912), "-0.5791");
   EXPECT_EQ(html::num(html::at(j, "/a/b/0")), "1");
   EXPECT_EQ(html::at(j, "/a/b/2"), nullptr);
   EXPECT_EQ(html::at(j, "/a/c"), nullptr);
