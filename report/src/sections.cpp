@@ -502,7 +502,11 @@ std::string provenance(Context& c) {
   o += "<h3>Wall time per stage [s]</h3>\n";
   std::vector<std::vector<std::string>> times;
   for (const char* st : {"mesh", "solve", "render", "sweep", "simulate", "optimize", "verify", "verify_case"})
-    if (const json* w = at(d.run, fmt::format("/{}/wall_s", st))) times.push_back({st, num(w, 3)});
+    if (const json* w = at(d.run, fmt::format("/{}/wall_s", st))) {
+      times.push_back({st, num(w, 3)});
+      if (const json* ww = at(d.run, fmt::format("/{}/worst/wall_s", st)))
+        times.push_back({fmt::format("{} (worst position)", st), num(ww, 3)});
+    }
   if (times.empty()) {
     for (const auto& [name, doc] : {std::pair<const char*, const json*>{"sweep", &d.sweep}, {"verify", &d.verify}})
       if (const json* w = at(*doc, "/wall_s")) times.push_back({name, num(w, 3)});
