@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <vca/report/sha256.hpp>
+
 #include "cli_fixture.hpp"
 
 using namespace vca::test;
@@ -109,4 +111,20 @@ TEST(Cli, MainJobWritesEveryStage) {
   const auto sw = read_json(dir / "sweep/sweep.json");
   EXPECT_EQ(sw["saturation"]["verdict"]["threshold"], s["saturation"]["threshold"]);
   EXPECT_EQ(sw["saturation"]["verdict"]["definition"], s["saturation"]["verdict"]["definition"]);
+  // Issue 16: the sweep's charts, the images at the sweep's worst position for saturation, the
+  // provenance (the case file's SHA-256 as vca report computes it) and report.html last.
+  for (const char* f : {"sweep/force.png", "sweep/force_constant.png", "sweep/inductance.png",
+                        "sweep/iron_saturation.png", "sweep/magnet.png", "report.html"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  const auto& wx = sw["saturation"]["verdict"]["worst_x_mm"];
+  if (wx.get<double>() != 0.0) {
+    const auto wj = read_json(dir / "render/worst/render.json");
+    EXPECT_DOUBLE_EQ(wj["x_mm"].get<double>(), wx.get<double>());
+    EXPECT_TRUE(std::filesystem::exists(dir / "render/worst/saturation.png"));
+    EXPECT_EQ(j["render"]["worst"]["x_mm"], wx);
+  }
+  EXPECT_EQ(j["provenance"]["case_sha256"], vca::report::sha256_file(source("cases/paper_cvca.toml")));
+  EXPECT_EQ(j["report"]["file"], "report.html");
+  EXPECT_EQ(j["report"]["bytes"].get<std::size_t>(), std::filesystem::file_size(dir / "report.html"));
+  EXPECT_GE(j["report"]["images"].get<int>(), 16);  // render 3 + 2, sweep 5, simulate 4, pareto 2
 }
