@@ -4,7 +4,7 @@
 find_package(NLopt CONFIG REQUIRED)
 
 vca_add_module(dynamics
-  SOURCES src/pchip.cpp src/tables.cpp src/thermal.cpp src/amplifier.cpp src/signal.cpp
+  SOURCES src/pchip.cpp src/flux_map.cpp src/tables.cpp src/thermal.cpp src/amplifier.cpp src/signal.cpp
           src/params.cpp src/model.cpp src/controller.cpp src/simulate.cpp src/metrics.cpp
           src/report.cpp src/identify.cpp
   PUBLIC_DEPS vca::common vca::mesh

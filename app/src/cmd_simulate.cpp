@@ -39,10 +39,15 @@ int run_simulate(const SimulateOptions& o) {
                      "writes) or set tables_csv in [dynamics]");
   if (!std::filesystem::exists(table_file))
     throw common::InputError(table_file.string(), "", 0, "table file not found");
-  const dyn::ActuatorTables tables = dyn::read_tables(table_file, p.L_kind);
-  common::log::info("simulate: {} s, {} loop, table {} ({} rows, {})", p.sim.duration,
-            p.ctrl.closed_loop ? "closed" : "open", table_file.string(), tables.x.size(),
-            tables.L_column);
+  const dyn::ActuatorTables tables = dyn::read_actuator_tables(table_file, p.L_kind);
+  if (tables.map)
+    common::log::info("simulate: {} s, {} loop, psi(x, i)/F(x, i) map {} ({} positions x {} currents)",
+                      p.sim.duration, p.ctrl.closed_loop ? "closed" : "open", table_file.string(),
+                      tables.map->x().size(), tables.map->currents().size());
+  else
+    common::log::info("simulate: {} s, {} loop, table {} ({} rows, {})", p.sim.duration,
+                      p.ctrl.closed_loop ? "closed" : "open", table_file.string(), tables.x.size(),
+                      tables.L_column);
   common::OutputDir out(o.out);  // created before the run: a bad -o fails fast
   dyn::SimHooks hooks;
   std::unique_ptr<common::Progress> bar;
@@ -51,6 +56,11 @@ int run_simulate(const SimulateOptions& o) {
   if (bar) hooks.on_sample = [&](long k, long) { if (k % 1000 == 0) bar->tick(); };
   const dyn::SimResult r = dyn::simulate(p, tables, hooks);
   if (bar) bar->done();
+  if (tables.map && r.steps_outside_map > 0)
+    common::log::warn("simulate: the current left the map's range [{}, {}] A on {} steps (reached {:.3f} ... {:.3f} A): "
+                      "the map was continued beyond its end currents (sim.json table_model.outside_map); sweep "
+                      "wider currents for an exact model there",
+                      tables.map->i_lo(), tables.map->i_hi(), r.steps_outside_map, r.current_min, r.current_max);
   dyn::write_simulation(out, p, tables, r);
   out.commit();
   const dyn::StepMetrics m = dyn::position_metrics(p, r);
@@ -70,7 +80,8 @@ void register_simulate(CLI::App& app, Action& action) {
   sub->add_option("CASE", o->case_file, "Case file (TOML) with a [dynamics] section")->required();
   sub->add_option("--tables", o->tables,
                   "K(x)/L(x) table CSV (x_mm, K_N_per_A, L_inc_mH or L_app_mH), e.g. the sweep's "
-                  "table.csv; default: the case's dynamics.tables_csv");
+                  "table.csv, or the psi(x, i)/F(x, i) map maps.csv of a sweep over currents "
+                  "(recognised by its columns); default: the case's dynamics.tables_csv");
   sub->add_option("-o,--out,--output", o->out, "Output directory")->capture_default_str();
   sub->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
 }

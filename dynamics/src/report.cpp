@@ -29,6 +29,50 @@ const char* signal_name(SignalKind k) {
 nlohmann::json opt(const std::optional<double>& v, double scale = 1.0) {
   return v ? nlohmann::json(*v * scale) : nlohmann::json(nullptr);
 }
+
+// sim.json "table_model": which model the tables drive and what it assumes (docs/theory.md 6.3).
+nlohmann::json table_model_json(const DynamicsParams& p, const ActuatorTables& tables, const SimResult& r) {
+  using nlohmann::json;
+  if (const FluxMap* m = tables.map.get()) {
+    const bool inside = r.current_min >= m->i_lo() && r.current_max <= m->i_hi();
+    return {{"name", "psi_F_map"},
+            {"electrical_state", "psi: dpsi/dt = E - R(T) i, i = i(x, psi) by the monotone inverse (T6.26)"},
+            {"force", "F = dW/dx of the interpolated co-energy W(x, i), psi = dW/di: energy-consistent by "
+                      "construction; at the map's nodes F, psi and L_inc are the FEA's (T6.25), (T6.27)"},
+            {"interpolation", "Hermite: quintic in i (W, psi, L_inc), cubic in x (W, F); psi C1 in x and i, "
+                              "F C1 in i and continuous in x"},
+            {"emf_model", "not used: the map model is energy-consistent"},
+            {"positions", m->x().size()},
+            {"x_min_mm", m->x_lo() / common::units::mm},
+            {"x_max_mm", m->x_hi() / common::units::mm},
+            {"currents_A", m->currents()},
+            {"outside_map",
+             {{"policy", "continued C1 beyond the end currents (psi linear in i with the end L_inc) and reported"},
+              {"current_min_A", r.current_min},
+              {"current_max_A", r.current_max},
+              {"accepted_steps_outside", r.steps_outside_map},
+              {"inside", inside}}}};
+  }
+  const bool ec = p.emf == EmfModel::EnergyConsistent;
+  std::string force, emf;
+  if (!ec) {
+    force = "F = K(x) I (24), as printed";
+    emf = p.mech.k_B ? "k_B v with the constant k_B (22)" : "K(x) v (22), k_B = K (T6.8)";
+  } else {
+    force = tables.I0 ? "F = K I + (L'/2) I (I - I0): the table's force K I0 at I0, k_B I + L' I^2/2 (T6.7)"
+                      : "F = K I + L' I^2/2: the table has no current, its K is taken as the small-signal k_B (T6.7)";
+    emf = p.mech.k_B ? "k_B v + L' v I with the constant k_B"
+                     : "(K - (I0/2) L') v + L' v I = d psi/dt - L dI/dt (T6.7)";
+  }
+  return {{"name", "K_L"},
+          {"electrical_state", "I: L(x) dI/dt = E - R(T) I - EMF"},
+          {"emf_model", ec ? "energy_consistent" : "paper"},
+          {"table_current_A", tables.I0 ? json(*tables.I0) : json(nullptr)},
+          {"force", force},
+          {"back_emf", emf},
+          {"exact_when", "the magnetic circuit is linear in the coil current (psi = psi_m(x) + L(x) i: no "
+                         "saturation that the current changes); otherwise exact at the table's current only"}};
+}
 }  // namespace
 
 StepMetrics position_metrics(const DynamicsParams& p, const SimResult& r) {
@@ -87,6 +131,7 @@ std::string summary_json(const DynamicsParams& p, const ActuatorTables& tables, 
                      {"rhs_evaluations", r.stats.rhs_evals},
                      {"h_min_s", r.stats.h_min},
                      {"h_max_s", r.stats.h_max}};
+  j["table_model"] = table_model_json(p, tables, r);
   j["tables"] = {{"source", tables.source},
                  {"inductance_column", tables.L_column},
                  {"x_min_mm", tables.x_lo() / common::units::mm},

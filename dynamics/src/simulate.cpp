@@ -89,7 +89,7 @@ class Integrator {
       double err = 0;
       for (;;) {
         stepper_.step(sys_, t, y, f0, h, rejected);
-        err = stepper_.error_norm(atol_, rtol);
+        err = stepper_.error_norm(atol_, rtol, model_.rtol_weights());
         if (err <= 1.0 && std::isfinite(err)) break;
         ++res_.stats.rejected;
         h = std::isfinite(err) ? next_step(h, err, true) : 0.25 * h;
@@ -99,7 +99,7 @@ class Integrator {
               "time integration failed at t = {:.9g} s: step size {:.3g} s below the floor "
               "(error norm {:.3g}; x = {:.6g} mm, v = {:.6g} m/s, I = {:.6g} A, T = {:.6g} C, "
               "command {:.6g} V)",
-              t, h, err, y[idx::x] / common::units::mm, y[idx::v], y[idx::I],
+              t, h, err, y[idx::x] / common::units::mm, y[idx::v], model_.current(y),
               y[idx::T] - common::units::celsius_offset, model_.command()));
       }
       const double h_taken = h;
@@ -184,7 +184,12 @@ class Integrator {
     res_.stats.h_max = std::max(res_.stats.h_max, h);
     double E = 0, V_o = 0;
     model_.terminal_voltages(y, E, V_o);
-    res_.peak_current = std::max(res_.peak_current, std::abs(y[idx::I]));
+    const double I = model_.current(y);
+    res_.peak_current = std::max(res_.peak_current, std::abs(I));
+    res_.current_min = std::min(res_.current_min, I);
+    res_.current_max = std::max(res_.current_max, I);
+    if (const FluxMap* map = model_.tables().map.get())
+      if (I < map->i_lo() || I > map->i_hi()) ++res_.steps_outside_map;
     res_.peak_amplifier_voltage = std::max(res_.peak_amplifier_voltage, std::abs(V_o));
     res_.peak_coil_voltage = std::max(res_.peak_coil_voltage, std::abs(E));
     res_.max_temperature = std::max(res_.max_temperature, y[idx::T]);
@@ -231,6 +236,7 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
                                  p.mech.x_min / common::units::mm, p.mech.x_max / common::units::mm));
   model.set_mode(initial_mode(model, y));
   res.max_temperature = y[idx::T];
+  res.current_min = res.current_max = model.current(y);
   const State y_start = y;
 
   const ControllerParams& cp = p.ctrl;
@@ -244,7 +250,7 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
   auto record = [&](double t, double ref, double meas) {
     const ModelOutputs o = model.outputs(t, y);
     const StopMode md = model.mode();
-    res.samples.push_back({t, y[idx::x], y[idx::v], y[idx::I], model.command(), o.E, o.V_o,
+    res.samples.push_back({t, y[idx::x], y[idx::v], o.I, model.command(), o.E, o.V_o,
                            y[idx::T], o.R, o.F_A, o.F_E, ref, meas, o.K, o.L,
                            md == StopMode::AtMin ? -1 : (md == StopMode::AtMax ? 1 : 0)});
   };
@@ -266,7 +272,21 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
                      cp.u_max);
     }
     model.set_command(V);
-    if (p.amp.model == AmplifierModel::Ideal) y[idx::I] = p.amp.ideal_gain * V;
+    if (p.amp.model == AmplifierModel::Ideal) {
+      model.set_current(y, p.amp.ideal_gain * V);
+      // The held current jumps at the sample, and the stop's event function -+F_net with it:
+      // it jumps across 0 instead of crossing it inside a step, so a stop the new force pulls
+      // away from is left here (before, a mover resting on a stop stayed there for good).
+      const StopMode md = model.mode();
+      if (md != StopMode::Free) {
+        const double F = model.outputs(t, y).F_net;
+        if (md == StopMode::AtMin ? F > 0 : F < 0) {
+          res.events.push_back({t, md == StopMode::AtMax, false, 0.0, F});
+          ++res.stats.events;
+          model.set_mode(StopMode::Free);
+        }
+      }
+    }
     if (k % every == 0 || k == n_samples) record(t, ref, meas);
     if (k == n_samples) break;
     if (hooks.on_sample) hooks.on_sample(k, n_samples);
@@ -285,8 +305,12 @@ SimResult simulate(const DynamicsParams& p, const ActuatorTables& tables, const 
   const MechanicalParams& mp = p.mech;
   e.dW_kin = 0.5 * mp.m * (y[idx::v] * y[idx::v] - y_start[idx::v] * y_start[idx::v]);
   e.dW_spring = 0.5 * mp.k_s * (y[idx::x] * y[idx::x] - y_start[idx::x] * y_start[idx::x]);
-  const double L1 = tables.L_of_x(y[idx::x]), L0 = tables.L_of_x(y_start[idx::x]);
-  e.dW_mag = 0.5 * (L1 * y[idx::I] * y[idx::I] - L0 * y_start[idx::I] * y_start[idx::I]);
+  if (model.uses_map()) {
+    e.dW_mag = model.stored_energy(y) - model.stored_energy(y_start);
+  } else {
+    const double L1 = tables.L_of_x(y[idx::x]), L0 = tables.L_of_x(y_start[idx::x]);
+    e.dW_mag = 0.5 * (L1 * y[idx::I] * y[idx::I] - L0 * y_start[idx::I] * y_start[idx::I]);
+  }
   e.dW_heat = p.thermal.C_T * (y[idx::T] - y_start[idx::T]);
   return res;
 }

@@ -1,5 +1,6 @@
 #include <vca/dynamics/tables.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -25,6 +26,18 @@ ActuatorTables ActuatorTables::from_columns(std::string source, std::vector<doub
   t.L_column = std::move(L_column);
   t.K_of_x = Pchip(t.x, t.K);
   t.L_of_x = Pchip(t.x, t.L);
+  return t;
+}
+
+ActuatorTables ActuatorTables::from_map(std::shared_ptr<const FluxMap> map) {
+  std::vector<double> K, L;
+  for (double x : map->x()) {
+    const MapPoint m = map->at(x, 0.0);
+    K.push_back(m.Wxi);
+    L.push_back(m.Wii);
+  }
+  ActuatorTables t = from_columns(map->source(), map->x(), std::move(K), std::move(L), "map: L_inc at i = 0");
+  t.map = std::move(map);
   return t;
 }
 
@@ -78,6 +91,25 @@ ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kin
       break;
   }
   const auto x_mm = csv.values("x_mm", src);
+  std::optional<double> I0;
+  if (csv.column("I_A") >= 0) {
+    const auto I = csv.values("I_A", src);
+    std::vector<double> distinct;
+    for (double i : I)
+      if (std::find(distinct.begin(), distinct.end(), i) == distinct.end()) distinct.push_back(i);
+    if (distinct.size() > 1) {
+      std::string list;
+      for (std::size_t k = 0; k < distinct.size(); ++k)
+        list += fmt::format("{}{} A (table_I{}.csv)", k ? ", " : "", distinct[k], k + 1);
+      throw common::InputError(
+          src, "I_A", line_of(0),
+          fmt::format("the table holds {} currents ({}): a K(x)/L(x) table has one current. Pass one of "
+                      "the sweep's one-current tables table_I<k>.csv (k in the order of sweep.json's "
+                      "currents_A) or, for the model on all currents, its maps.csv",
+                      distinct.size(), list));
+    }
+    if (!I.empty()) I0 = I.front();
+  }
   const auto K = csv.values("K_N_per_A", src);
   const auto L_mH = csv.values(L_col, src);
   if (x_mm.size() < 2)
@@ -94,7 +126,14 @@ ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kin
     x[i] = x_mm[i] * common::units::mm;
     L[i] = L_mH[i] * common::units::mH;
   }
-  return ActuatorTables::from_columns(src, std::move(x), K, std::move(L), L_col);
+  ActuatorTables t = ActuatorTables::from_columns(src, std::move(x), K, std::move(L), L_col);
+  t.I0 = I0;
+  return t;
+}
+
+ActuatorTables read_actuator_tables(const std::filesystem::path& file, InductanceKind kind) {
+  if (is_flux_map_csv(file)) return ActuatorTables::from_map(std::make_shared<const FluxMap>(read_flux_map(file)));
+  return read_tables(file, kind);
 }
 
 }  // namespace vca::dynamics

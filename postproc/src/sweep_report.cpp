@@ -284,6 +284,10 @@ void write_sweep_outputs(common::OutputDir& out, const std::string& prefix, cons
       out.write(prefix + "table_I" + std::to_string(k + 1) + ".csv",
                 [&](std::ostream& os) { common::write_csv(os, sweep_table(r, k)); });
   out.write_text(prefix + "sweep.json", sweep_report(r));
+  if (r.currents.size() > 1) {
+    out.write(prefix + "maps.csv", [&](std::ostream& os) { common::write_csv(os, map_table(r), 17); });
+    out.write_text(prefix + "maps.json", map_report(r));
+  }
 }
 
 }  // namespace vca::postproc

@@ -1,4 +1,5 @@
 # Tests of the time-domain model (issue 7). Everything here runs in a few seconds.
 vca_add_gtest(test_dynamics
   SOURCES test_rodas.cpp test_amplifier.cpp test_model.cpp test_closed_loop.cpp test_physics.cpp test_identify.cpp
-  DEPS vca::dynamics vca::plot)
+          test_flux_map.cpp
+  DEPS vca::dynamics vca::plot nlohmann_json::nlohmann_json)

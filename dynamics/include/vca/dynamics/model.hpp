@@ -4,7 +4,8 @@
 //                                                          docs/theory.md (T6.2)-(T6.17)
 // State (SI): y = [V1, v_C7, I, x, v, T_c | W_in, W_J, W_d, W_load, W_conv, W_rel, W_act]
 //   V1, v_C7  amplifier capacitor voltages [V] (T6.3)
-//   I         coil current [A] (22)
+//   I         coil current [A] (22); with a psi(x, i) map the flux linkage psi [Wb] instead
+//             (dpsi/dt = E - R i, i = i(x, psi), (T6.26)): current(y) gives the current
 //   x, v      position [m], velocity [m/s] (23)
 //   T_c       coil temperature [K] (25)
 //   W_*       energy quadratures [J] that feed nothing back (energy-balance checks):
@@ -26,6 +27,7 @@ using State = Eigen::Matrix<double, kStates, 1>;
 
 namespace idx {
 inline constexpr int V1 = 0, vC7 = 1, I = 2, x = 3, v = 4, T = 5;
+inline constexpr int psi = 2;  ///< the electrical state's slot when a map drives the model
 inline constexpr int W_in = 6, W_J = 7, W_d = 8, W_load = 9, W_conv = 10, W_rel = 11, W_act = 12;
 }  // namespace idx
 
@@ -35,13 +37,14 @@ enum class StopMode { Free, AtMin, AtMax };
 
 /// Everything derived from a state (for output and events).
 struct ModelOutputs {
+  double I;       ///< coil current [A]
   double E;       ///< coil terminal voltage [V] (22)
   double V_o;     ///< power amplifier output [V]
   double F_A;     ///< actuator force [N] (24)
   double F_E;     ///< load force [N]
   double F_net;   ///< F_A - k_s x - c v - F_E [N]
   double R;       ///< coil resistance [ohm] (34)
-  double K, L, dLdx;  ///< table values at x [N/A], [H], [H/m]
+  double K, L, dLdx;  ///< table values at x [N/A], [H], [H/m]; map: dF/di, L_inc, dL_inc/dx at (x, i)
   double q_conv;  ///< convective heat flow [W]
   double k_B;     ///< back-EMF constant in use [V s/m]
 };
@@ -69,6 +72,22 @@ class ActuatorModel {
                 State& ft) const;
   /// Absolute error scales per state (atol_i = rtol * scale_i), see docs/theory.md (T6.21).
   const State& scale() const { return scale_; }
+  /// Factors of rtol per state in the error norm: 1, except 0 for a map's psi (psi carries the
+  /// magnet's linkage, ~0.6 Wb, so rtol |psi| would allow current errors of rtol 0.6 Wb / L;
+  /// its absolute scale L_min x 1 A keeps the current's accuracy that of the K/L model).
+  const State& rtol_weights() const { return rtol_weights_; }
+
+  /// The psi(x, i) map drives the model (the electrical state is psi).
+  bool uses_map() const { return map_ != nullptr; }
+  /// Coil current [A] of state @p y (the state itself, or i(x, psi) of the map).
+  double current(const State& y) const;
+  /// @p y with the electrical state set for coil current @p I [A] (psi(x, I) with a map).
+  void set_current(State& y, double I) const;
+  /// Magnetic energy stored in the coil's field [J]: L I^2 / 2 (K/L; with k_B = K - (I0/2) L' as
+  /// well), psi i - W(x, i) with a map (the co-energy's Legendre transform, (T6.27)).
+  double stored_energy(const State& y) const;
+  /// The table current I0 the energy-consistent K/L model uses (T6.7): the table's, or 0.
+  double table_current() const { return I0_; }
 
   const DynamicsParams& params() const { return p_; }
   const ActuatorTables& tables() const { return tables_; }
@@ -83,15 +102,19 @@ class ActuatorModel {
   const DynamicsParams& p_;
   const ActuatorTables& tables_;
   bool same_nodes_;  // K and L on the same abscissae: one interval search for both
+  const FluxMap* map_;  // the map, or nullptr
+  double I0_;           // table current of the energy-consistent K/L model [A] (T6.7), else 0
   // Single-entry caches (one model per simulation, used by one thread).
   mutable double memo_x_ = std::numeric_limits<double>::quiet_NaN(), memo_K_ = 0, memo_L_ = 0,
                  memo_dLdx_ = 0;
   mutable double memo_T_ = std::numeric_limits<double>::quiet_NaN(), memo_h_ = 0;
   mutable ConvectionMemo convection_memo_;
   mutable std::size_t memo_interval_ = 0;  // table interval of the last look-up (a hint)
+  mutable FluxMap::Slice memo_slice_;      // the map at the last x (memo_slice_.x; NaN: none)
+  mutable double memo_cx_ = std::numeric_limits<double>::quiet_NaN(), memo_cpsi_ = 0, memo_cI_ = 0;
   double V_cmd_ = 0;
   StopMode mode_ = StopMode::Free;
-  State scale_;
+  State scale_, rtol_weights_;
 };
 
 }  // namespace vca::dynamics

@@ -141,6 +141,11 @@ class Rodas {
     const Vec sc = atol.array() + rtol * y0_.array().abs().max(y1_.array().abs());
     return std::sqrt((err_.array() / sc.array()).square().mean());
   }
+  /// The same with rtol times a factor per component (@p rtol_w; all ones: the norm above, bit for bit).
+  double error_norm(const Vec& atol, double rtol, const Vec& rtol_w) const {
+    const Vec sc = atol.array() + (rtol * rtol_w.array()) * y0_.array().abs().max(y1_.array().abs());
+    return std::sqrt((err_.array() / sc.array()).square().mean());
+  }
 
   // Coefficients (Hairer & Wanner, RODAS, METH = 1).
   static constexpr double gamma = 0.25;

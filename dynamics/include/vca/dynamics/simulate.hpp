@@ -63,6 +63,8 @@ struct SimResult {
   double peak_amplifier_voltage = 0; ///< max |V_o| [V]
   double peak_coil_voltage = 0;      ///< max |E| [V]
   double max_temperature = 0;        ///< [K]
+  double current_min = 0, current_max = 0;  ///< range of the coil current over accepted steps [A]
+  long steps_outside_map = 0;        ///< accepted steps with the current outside the map's currents
   EnergyAccount energy;
   SimStats stats;
   State final_state;

@@ -121,8 +121,14 @@ common::CsvTable sweep_table(const SweepResult& r);
 common::CsvTable sweep_table(const SweepResult& r, std::size_t current_index);
 /// sweep.json: case, mesh and solver settings, wall time, per-position Newton iterations, summary.
 std::string sweep_report(const SweepResult& r);  ///< JSON text
+/// maps.csv: the flux-linkage and force maps psi(x, i), F(x, i) in long format (x_mm, I_A,
+/// psi_Wb, F_N, L_inc_mH, coenergy_J, ...; sorted by x, then I; 17 digits: it is a model input).
+common::CsvTable map_table(const SweepResult& r);
+/// maps.json: the grid, units, column meanings and how the map was made.
+std::string map_report(const SweepResult& r);  ///< JSON text
 /// `<prefix>table.csv`, `<prefix>sweep.json`, and with several currents also
-/// `<prefix>table_I<k>.csv` (k = 1, 2, ...: one current each, for `vca simulate --tables`).
+/// `<prefix>table_I<k>.csv` (k = 1, 2, ...: one current each, for `vca simulate --tables`) and
+/// `<prefix>maps.csv`, `<prefix>maps.json` (the psi(x, i), F(x, i) maps, docs/theory.md (T6.25)).
 void write_sweep_outputs(common::OutputDir& out, const std::string& prefix, const SweepResult& r);
 
 /// Fields of one row for the renderer (needs keep_solutions): recovered nodal |B| (T3.14) and the
