@@ -1,6 +1,6 @@
 // Timed driver for the time-domain model (issue 7): the paper's 2 s closed-loop 50 mm step with
 // all subsystems (targets < 50 ms) and a 600 s thermal soak of repeated 50 mm steps, period 4 s
-// (target < 2 s). Usage: bench_dynamics [table.csv] (default: a synthetic 1 mm table like a
+// (target < 2 s). Usage: bench_dynamics [table.csv or maps.csv] (default: a synthetic 1 mm table like a
 // sweep's). Prints wall and CPU time (best of N) and integrator statistics.
 #include <algorithm>
 #include <chrono>
@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   const vca::bench::Args args(argc, argv, "bench_dynamics [table.csv]   (default: a synthetic 1 mm table)");
   args.at_most(1);
   if (args.has(1) && args.str(1).starts_with("-")) args.fail("unknown option '{}'", args.str(1));
-  const ActuatorTables t = args.has(1) ? read_tables(args.str(1)) : synthetic();
+  // A table.csv or a maps.csv (the psi(x, i)/F(x, i) model, issue 15), recognised by its columns.
+  const ActuatorTables t = args.has(1) ? read_actuator_tables(args.str(1)) : synthetic();
   for (double rtol : {1e-6, 1e-5}) {
     DynamicsParams step = DynamicsParams::paper_defaults();
     step.sim.rtol = rtol;

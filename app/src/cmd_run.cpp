@@ -5,14 +5,18 @@
 //   render/    images of that solution (flux_density.png, flux_density_mirror.png, saturation.png,
 //              render.json)
 //   sweep/     K(x)/L(x) sweep over the stroke (table.csv, sweep.json)
-//   simulate/  time-domain model driven by sweep/table.csv, if the case has [dynamics]
+//   simulate/  time-domain model driven by sweep/table.csv (sweep/maps.csv when the case sweeps
+//              currents about 0 A), if the case has [dynamics]
 //              (sim.csv, sim.json, position/control_effort/current/temperature.png)
 //   optimize/  NSGA-II on the analytic model, if the case has a [design] section
 // and run.json, a summary of every stage. Nothing is written unless every stage succeeds.
 #include "commands.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/progress.hpp>
 #include <vca/common/units.hpp>
@@ -47,6 +51,27 @@ constexpr std::size_t kRunVerifyCandidates = 24;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Largest position spacing of the recommended design's map [m]: the map's x-interpolation is
+/// cubic in the co-energy (F between nodes from F at both ends and the co-energy difference,
+/// error O(h^3 F''')); 5 mm gives 14 positions over the paper's 65 mm stroke (70 solves with 5
+/// currents, about half the 131-position table sweep).
+constexpr double kMapSpacing = 5e-3;
+
+/// The map sweep of the recommended design (T6.25): the range of @p table_sweep's positions in
+/// equal steps of at most kMapSpacing; currents 0, +-0.55, +-1.1 x the amplifier's current limit
+/// (the 10 % margin covers the circuit's transient overshoot); no L_app (the map does not use it).
+postproc::SweepOptions map_sweep_options(const postproc::SweepOptions& table_sweep, const dynamics::DynamicsParams& p) {
+  postproc::SweepOptions o = table_sweep;
+  const double x0 = table_sweep.x.front(), x1 = table_sweep.x.back();
+  const std::size_t n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil((x1 - x0) / kMapSpacing - 1e-9)) + 1);
+  o.x.clear();
+  for (std::size_t j = 0; j < n; ++j) o.x.push_back(j + 1 == n ? x1 : x0 + (x1 - x0) * static_cast<double>(j) / static_cast<double>(n - 1));
+  const double I = 1.1 * p.current_limit();
+  o.currents = {-I, -0.5 * I, 0.0, 0.5 * I, I};
+  o.post.apparent_inductance = false;
+  return o;
 }
 
 int run_main_job(const std::string& case_file, const std::string& out_dir) {
@@ -128,11 +153,15 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                         {"wall_s", seconds_since(t0)}};
   }
 
-  // [4] the time-domain model driven by the sweep's table (one current: the first).
+  // [4] the time-domain model driven by the sweep: its psi(x, i)/F(x, i) map when the case swept
+  // currents around 0 A (maps.csv, T6.25), else its table (one current: the first).
   if (dyn_params) {
     t0 = std::chrono::steady_clock::now();
-    const std::string table = sweep.currents.size() > 1 ? "sweep/table_I1.csv" : "sweep/table.csv";
-    const dynamics::ActuatorTables tables = dynamics::read_tables(out.staged(table), dyn_params->L_kind);
+    const bool has_map = sweep.currents.size() > 1 && sweep.failed() == 0 &&
+                         std::find(sweep.currents.begin(), sweep.currents.end(), 0.0) != sweep.currents.end();
+    const std::string table =
+        has_map ? "sweep/maps.csv" : (sweep.currents.size() > 1 ? "sweep/table_I1.csv" : "sweep/table.csv");
+    const dynamics::ActuatorTables tables = dynamics::read_actuator_tables(out.staged(table), dyn_params->L_kind);
     const dynamics::SimResult sim = dynamics::simulate(*dyn_params, tables);
     dynamics::write_simulation(out, *dyn_params, tables, sim, "simulate/");
     const auto sim_json = nlohmann::ordered_json::parse(dynamics::summary_json(*dyn_params, tables, sim));
@@ -190,11 +219,31 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
       out.write_text("recommended/cvca.toml", "[case]\nname = \"" + rec.name + "\"\n\n" +
                                                   design::cvca_toml_text(cand.geometry.cvca));
       if (dyn_params) {
-        const dynamics::ActuatorTables tables =
-            dynamics::read_tables(out.staged("recommended/sweep/table.csv"), dyn_params->L_kind);
+        // Its psi(x, i)/F(x, i) map (issue 15, T6.25): positions at most kMapSpacing apart over the
+        // sweep's range, currents symmetric about 0 up to 1.1 x the amplifier's limit; the
+        // simulation runs on it (on the K/L table if a map point failed).
+        const auto t_map = std::chrono::steady_clock::now();
+        const postproc::SweepOptions mso = map_sweep_options(rso, *dyn_params);
+        const postproc::SweepResult ms = postproc::run_sweep(rec, mso);
+        postproc::write_sweep_outputs(out, "recommended/map/", ms);
+        const bool map_ok = ms.failed() == 0;
+        const std::string table = map_ok ? "recommended/map/maps.csv" : "recommended/sweep/table.csv";
+        const dynamics::ActuatorTables tables = dynamics::read_actuator_tables(out.staged(table), dyn_params->L_kind);
         const dynamics::SimResult sim = dynamics::simulate(*dyn_params, tables);
         dynamics::write_simulation(out, *dyn_params, tables, sim, "recommended/simulate/");
+        vj["recommended_map"] = {{"file", "recommended/map/maps.csv"},
+                                 {"positions", ms.x.size()},
+                                 {"currents_A", ms.currents},
+                                 {"failed", ms.failed()},
+                                 {"wall_s", seconds_since(t_map)}};
         vj["recommended_simulate"] = nlohmann::ordered_json::parse(dynamics::summary_json(*dyn_params, tables, sim));
+        vj["recommended_simulate"]["table"] = table;
+        fmt::print("[map]      recommended design: {} positions x {} currents (+-{:.3f} A) in {:.1f} s; simulated on {}{}\n",
+                   ms.x.size(), ms.currents.size(), ms.currents.back(), seconds_since(t_map), table,
+                   map_ok ? "" : " (a map point failed: see recommended/map/sweep.json)");
+        if (tables.map && sim.steps_outside_map > 0)
+          common::log::warn("run: the recommended design's current left its map on {} steps (sim.json table_model)",
+                            sim.steps_outside_map);
       }
     } else {
       vj["recommended"] = nullptr;

@@ -15,15 +15,11 @@ namespace vca::dynamics {
 
 namespace {
 
-// Hermite basis functions on u in [0, 1] as polynomial coefficients (c[0] + c[1] u + ...).
-// Cubic (x): value at 0, value at 1, slope at 0, slope at 1 (the slopes times h).
-constexpr double kCubic[4][6] = {{1, 0, -3, 2, 0, 0}, {0, 0, 3, -2, 0, 0}, {0, 1, -2, 1, 0, 0}, {0, 0, -1, 1, 0, 0}};
-// Quintic (i): value, slope (times h), curvature (times h^2) at 0; the same at 1.
+// Quintic Hermite basis functions on u in [0, 1] as polynomial coefficients (c[0] + c[1] u +
+// ...): value, slope (times h), curvature (times h^2) at 0; the same at 1. Used in x and in i.
 constexpr double kQuintic[6][6] = {{1, 0, 0, -10, 15, -6},     {0, 1, 0, -6, 8, -3},
                                    {0, 0, 0.5, -1.5, 1.5, -0.5}, {0, 0, 0, 10, -15, 6},
                                    {0, 0, 0, -4, 7, -3},         {0, 0, 0, 0.5, -1, 0.5}};
-
-constexpr int kCubicPower[4] = {0, 0, 1, 1};         // slope functions carry h
 constexpr int kQuinticPower[6] = {0, 1, 2, 0, 1, 2};  // slope h, curvature h^2
 
 // P[q][m] = d^q/du^q u^m at u (m <= 5, q <= 3), divided by h^q: the physical derivatives of the
@@ -55,29 +51,31 @@ FluxMap::FluxMap(std::string source, std::vector<double> x, std::vector<double> 
   if (nx < 2 || ni < 2)
     throw common::InputError(source_, "x_mm", 0,
                              fmt::format("a map needs at least 2 positions and 2 currents (got {} x {})", nx, ni));
-  for (const auto* v : {&n.W, &n.psi, &n.L_inc, &n.F, &n.F_i, &n.F_ii})
+  for (const auto* v : {&n.W, &n.psi, &n.L_inc, &n.F, &n.F_i, &n.F_ii, &n.F_x, &n.F_xi, &n.F_xii})
     if (v->size() != nx * ni) throw common::InputError(source_, "", 0, "map data of the wrong size");
   cells_.resize((nx - 1) * (ni - 1));
   for (std::size_t j = 0; j + 1 < nx; ++j)
     for (std::size_t k = 0; k + 1 < ni; ++k) {
-      // Corner data D[a][b]: x functions a (value at x_j, x_j+1; slope at x_j, x_j+1) by
-      // i functions b (value, slope, curvature at I_k; the same at I_k+1).
-      double D[4][6];
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b) {
-          const std::size_t node = (j + static_cast<std::size_t>(a)) * ni + k + static_cast<std::size_t>(b);
-          const int c = 3 * b;
-          D[a][c] = n.W[node], D[a][c + 1] = n.psi[node], D[a][c + 2] = n.L_inc[node];
-          D[2 + a][c] = n.F[node], D[2 + a][c + 1] = n.F_i[node], D[2 + a][c + 2] = n.F_ii[node];
+      // Corner data D[a][b]: x functions a (value, slope, curvature at x_j; the same at x_j+1)
+      // by i functions b (value, slope, curvature at I_k; the same at I_k+1):
+      // d^a/dx^a d^b/di^b W = {W, psi, L_inc | F, F_i, F_ii | F_x, F_xi, F_xii}.
+      double D[6][6];
+      for (int ea = 0; ea < 2; ++ea)
+        for (int eb = 0; eb < 2; ++eb) {
+          const std::size_t node = (j + static_cast<std::size_t>(ea)) * ni + k + static_cast<std::size_t>(eb);
+          const int a = 3 * ea, b = 3 * eb;
+          D[a][b] = n.W[node], D[a][b + 1] = n.psi[node], D[a][b + 2] = n.L_inc[node];
+          D[a + 1][b] = n.F[node], D[a + 1][b + 1] = n.F_i[node], D[a + 1][b + 2] = n.F_ii[node];
+          D[a + 2][b] = n.F_x[node], D[a + 2][b + 1] = n.F_xi[node], D[a + 2][b + 2] = n.F_xii[node];
         }
       const double hx = x_[j + 1] - x_[j], hi = I_[k + 1] - I_[k];
       Cell& C = cells_[j * (ni - 1) + k];
       C.fill(0.0);
-      for (int a = 0; a < 4; ++a)
+      for (int a = 0; a < 6; ++a)
         for (int b = 0; b < 6; ++b) {
-          const double d = D[a][b] * std::pow(hx, kCubicPower[a]) * std::pow(hi, kQuinticPower[b]);
-          for (int m = 0; m < 4; ++m)
-            for (int q = 0; q < 6; ++q) C[static_cast<std::size_t>(m * 6 + q)] += d * kCubic[a][m] * kQuintic[b][q];
+          const double d = D[a][b] * std::pow(hx, kQuinticPower[a]) * std::pow(hi, kQuinticPower[b]);
+          for (int m = 0; m < 6; ++m)
+            for (int q = 0; q < 6; ++q) C[static_cast<std::size_t>(m * 6 + q)] += d * kQuintic[a][m] * kQuintic[b][q];
         }
     }
   check_monotone();
@@ -90,11 +88,11 @@ std::size_t FluxMap::cell_i(double i) const { return find_cell(I_, i); }
 void FluxMap::table(std::size_t jx, std::size_t ki, double x, double i, double T[3][4]) const {
   const double hx = x_[jx + 1] - x_[jx], hi = I_[ki + 1] - I_[ki];
   double S[4][6], P[4][6];
-  monomial_derivatives((x - x_[jx]) / hx, hx, 3, 2, S);
+  monomial_derivatives((x - x_[jx]) / hx, hx, 5, 2, S);
   monomial_derivatives((i - I_[ki]) / hi, hi, 5, 3, P);
   const Cell& C = cells_[jx * (I_.size() - 1) + ki];
-  double R[4][4];  // R[m][q] = sum_n C[m][n] P[q][n]
-  for (int m = 0; m < 4; ++m)
+  double R[6][4];  // R[m][q] = sum_n C[m][n] P[q][n]
+  for (int m = 0; m < 6; ++m)
     for (int q = 0; q < 4; ++q) {
       double s = 0;
       for (int n = q; n < 6; ++n) s += C[static_cast<std::size_t>(m * 6 + n)] * P[q][n];
@@ -103,7 +101,7 @@ void FluxMap::table(std::size_t jx, std::size_t ki, double x, double i, double T
   for (int p = 0; p < 3; ++p)
     for (int q = 0; q < 4; ++q) {
       double s = 0;
-      for (int m = p; m < 4; ++m) s += S[p][m] * R[m][q];
+      for (int m = p; m < 6; ++m) s += S[p][m] * R[m][q];
       T[p][q] = s;
     }
 }
@@ -148,14 +146,14 @@ void FluxMap::slice(double x, Slice& s) const {
   const std::size_t jx = cell_x(xc);
   const double hx = x_[jx + 1] - x_[jx];
   double S[4][6];
-  monomial_derivatives((xc - x_[jx]) / hx, hx, 3, 1, S);
+  monomial_derivatives((xc - x_[jx]) / hx, hx, 5, 1, S);
   const double d = x - xc;
   s.poly.resize(I_.size() - 1);
   for (std::size_t k = 0; k + 1 < I_.size(); ++k) {
     const Cell& C = cells_[jx * (I_.size() - 1) + k];
     for (int n = 0; n < 6; ++n) {
       double v = 0;
-      for (int m = 0; m < 4; ++m) v += (S[0][m] + d * S[1][m]) * C[static_cast<std::size_t>(m * 6 + n)];
+      for (int m = 0; m < 6; ++m) v += (S[0][m] + d * S[1][m]) * C[static_cast<std::size_t>(m * 6 + n)];
       s.poly[k][static_cast<std::size_t>(n)] = v;
     }
   }
@@ -311,7 +309,8 @@ FluxMap read_flux_map(const std::filesystem::path& file) {
                                              xs[j], is[k], nx, ni, n));
   const std::size_t k0 = static_cast<std::size_t>(std::lower_bound(is.begin(), is.end(), 0.0) - is.begin());
   FluxMap::Nodes nd;
-  for (auto* v : {&nd.W, &nd.psi, &nd.L_inc, &nd.F, &nd.F_i, &nd.F_ii}) v->resize(nx * ni);
+  for (auto* v : {&nd.W, &nd.psi, &nd.L_inc, &nd.F, &nd.F_i, &nd.F_ii, &nd.F_x, &nd.F_xi, &nd.F_xii})
+    v->resize(nx * ni);
   for (std::size_t j = 0; j < nx; ++j) {
     std::vector<double> Fj(ni);
     for (std::size_t k = 0; k < ni; ++k) Fj[k] = F[row_of[j * ni + k]];
@@ -328,6 +327,17 @@ FluxMap read_flux_map(const std::filesystem::path& file) {
     }
   }
   for (double& x : xs) x *= common::units::mm;
+  // The x-curvatures of W: three-point differences along x of F, F_i and F_ii (T3.6).
+  for (std::size_t k = 0; k < ni; ++k) {
+    std::vector<double> F_k(nx), Fi_k(nx), Fii_k(nx);
+    for (std::size_t j = 0; j < nx; ++j)
+      F_k[j] = nd.F[j * ni + k], Fi_k[j] = nd.F_i[j * ni + k], Fii_k[j] = nd.F_ii[j * ni + k];
+    for (std::size_t j = 0; j < nx; ++j) {
+      nd.F_x[j * ni + k] = three_point(xs, F_k, j).first;
+      nd.F_xi[j * ni + k] = three_point(xs, Fi_k, j).first;
+      nd.F_xii[j * ni + k] = three_point(xs, Fii_k, j).first;
+    }
+  }
   return FluxMap(src, std::move(xs), std::move(is), nd);
 }
 

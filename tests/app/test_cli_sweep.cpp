@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <vca/render/colormap.hpp>
 #include <vca/render/image.hpp>
@@ -60,6 +62,51 @@ TEST(CliSweep, WritesTableAndJsonThatSimulateReads) {
                          sim.string());
   EXPECT_EQ(s.code, 0) << s.output;
   EXPECT_TRUE(std::filesystem::exists(sim / "sim.json")) << s.output;
+}
+
+// `vca sweep --currents` (issue 15): besides table.csv and table_I<k>.csv, the maps maps.csv
+// (long format, sorted by x then I, every position at every current) and maps.json; `vca
+// simulate --tables maps.csv` runs the psi(x, i)/F(x, i) model (sim.json table_model), and the
+// multi-current table.csv is refused (exit 2) with the files to use instead.
+TEST(CliSweep, CurrentsWriteMapsThatSimulateRunsOn) {
+  const auto file = reduced_case("cli_sweep_map.toml");
+  const auto dir = fresh_dir("cli_sweep_map");
+  const auto r = run_vca("sweep " + file.string() + " --currents -2,-1,0,1,2 -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"table.csv", "table_I1.csv", "table_I5.csv", "sweep.json", "maps.csv", "maps.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::ifstream t(dir / "maps.csv");
+  std::string header;
+  std::getline(t, header);
+  EXPECT_EQ(header.rfind("x_mm,I_A,psi_Wb,F_N,L_inc_mH,coenergy_J", 0), 0u) << header;
+  std::vector<std::pair<double, double>> xi;
+  for (std::string line; std::getline(t, line);)
+    if (!line.empty()) xi.emplace_back(std::stod(line), std::stod(line.substr(line.find(',') + 1)));
+  ASSERT_EQ(xi.size(), 25u);
+  EXPECT_TRUE(std::is_sorted(xi.begin(), xi.end()));
+  const auto mj = read_json(dir / "maps.json");
+  EXPECT_EQ(mj["grid"]["positions"].get<int>(), 5);
+  EXPECT_EQ(mj["grid"]["currents"].get<int>(), 5);
+  EXPECT_TRUE(mj["currents_symmetric_about_0"].get<bool>());
+  EXPECT_TRUE(mj["complete"].get<bool>());
+  EXPECT_EQ(mj["units"]["psi_Wb"], "Wb");
+  for (const char* key : {"file", "format", "units", "columns", "how_made", "use"}) EXPECT_TRUE(mj.contains(key)) << key;
+  const auto sim = fresh_dir("cli_sweep_map_sim");
+  const auto s = run_vca("simulate " + file.string() + " --tables " + (dir / "maps.csv").string() + " -o " +
+                         sim.string());
+  ASSERT_EQ(s.code, 0) << s.output;
+  const auto sj = read_json(sim / "sim.json");
+  EXPECT_EQ(sj["table_model"]["name"], "psi_F_map");
+  EXPECT_EQ(sj["table_model"]["currents_A"].size(), 5u);
+  EXPECT_LT(sj["peak_current_A"].get<double>(), 2.0);
+  EXPECT_TRUE(sj["table_model"]["outside_map"]["inside"].get<bool>());
+  const auto bad = fresh_dir("cli_sweep_map_bad");
+  const auto b = run_vca("simulate " + file.string() + " --tables " + (dir / "table.csv").string() + " -o " +
+                         bad.string());
+  EXPECT_EQ(b.code, 2) << b.output;
+  EXPECT_NE(b.output.find("table_I"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("maps.csv"), std::string::npos) << b.output;
+  EXPECT_FALSE(std::filesystem::exists(bad / "sim.json"));
 }
 
 TEST(CliSweep, UnknownPostprocKeyExitsTwoAndWritesNothing) {

@@ -203,7 +203,6 @@ TEST(FluxMapModel, EnergyBalanceClosesOnASaturatingMap) {
     const EnergyAccount& e = r.energy;
     const double el = e.W_in - e.W_joule - e.W_act - e.dW_mag;
     const double me = e.W_act - e.dW_kin - e.dW_spring - e.W_damp - e.W_load - e.W_impact;
-    std::printf("  x_end %.4f mm, W_act %.4f, dW_kin %.4g, W_damp %.4g\n", r.final_state[idx::x] * 1e3, e.W_act, e.dW_kin, e.W_damp);
     std::printf("  %s: W_in %.6f J, residuals %.3e / %.3e J, W_rel %.1e, peak I %.3f A\n",
                 am == AmplifierModel::Circuit ? "circuit" : "ideal", e.W_in, el, me, e.W_rel, r.peak_current);
     ASSERT_GE(r.events.size(), 1u);

@@ -6,18 +6,19 @@
 //   W(x, i) = W'(x, i) - W'(x, 0)   [J]   the coil's co-energy (magnet-only part removed)
 //   psi(x, i) = dW/di  [Wb],   F(x, i) = dW/dx  [N],   L_inc(x, i) = d2W/di2  [H]
 //
-// W is a tensor-product Hermite surface on the (x, i) grid: quintic in i (at every node the
-// FEA's W', psi = dW'/di and L_inc = d2W'/di2, all three exact data of the solve) times cubic in
-// x (the FEA's F = dW'/dx as the x-slope of W; of psi and L_inc as x-slopes their estimates
-// dF/di and d2F/di2 by three-point differences of F along i, T3.6, exact where F is quadratic
-// in i, i.e. in a linear magnetic circuit; at i = 0 the exact k_B of (T3.8) when the column is
-// there). psi and F are then the exact derivatives of one potential, so the time-domain model
-// with psi as its state and F as its force conserves energy by construction, and at the nodes
-// psi, F and L_inc equal the FEA's. Smoothness: psi is C^1 in x and in i; F is C^1 in i and
-// continuous in x (its x-slope jumps at the map's positions, like L'(x) in the K/L model).
-// psi increases with i (d2W/di2 > 0, checked on a 9 x 9 lattice in every cell), which the
-// inverse i(x, psi) relies on. Outside the grid the surface is continued C^1: linearly in x
-// (F held), quadratically in i (psi linear in i with the end's L_inc).
+// W is a tensor-product quintic Hermite surface on the (x, i) grid. In i: at every node the
+// FEA's W', psi = dW'/di and L_inc = d2W'/di2 (exact data of the solve). In x: the FEA's
+// F = dW'/dx as the x-slope of W, and as x-slopes of psi and L_inc their estimates dF/di and
+// d2F/di2 by three-point differences of F along i (T3.6; exact where F is quadratic in i, i.e. in
+// a linear magnetic circuit; at i = 0 the exact k_B of (T3.8) when the column is there); the
+// x-curvatures dF/dx, d2F/dxdi, d3F/dxdi2 by three-point differences along x. psi and F are then
+// the exact derivatives of one potential, so the time-domain model with psi as its state and F
+// as its force conserves energy by construction, and at the nodes psi, F and L_inc equal the
+// FEA's. Smoothness: W is C^2, so psi and F are C^1 in x and in i (no force kinks at the map's
+// positions for the integrator to step over). psi increases with i (d2W/di2 > 0, checked on a
+// 9 x 9 lattice in every cell), which the inverse i(x, psi) relies on. Outside the grid the
+// surface is continued: linearly in x (F held), quadratically in i (psi linear in i with the
+// end's L_inc, C^1).
 #include <array>
 #include <cstddef>
 #include <filesystem>
@@ -45,10 +46,11 @@ class FluxMap {
   /// Nodal data on the grid x (strictly increasing, >= 2) x I (strictly increasing, >= 2),
   /// row-major by position: value[j * I.size() + k] at (x[j], I[k]). SI.
   /// @param W co-energy relative to i = 0 [J]; @param psi flux linkage [Wb]; @param L_inc
-  /// dpsi/di [H]; @param F force [N]; @param F_i dF/di [N/A]; @param F_ii d2F/di2 [N/A^2].
+  /// dpsi/di [H]; @param F force [N]; @param F_i dF/di [N/A]; @param F_ii d2F/di2 [N/A^2];
+  /// @param F_x dF/dx [N/m]; @param F_xi d2F/dxdi [N/(A m)]; @param F_xii d3F/dxdi2 [N/(A^2 m)].
   /// Throws InputError (naming @p source) when psi does not increase with i somewhere.
   struct Nodes {
-    std::vector<double> W, psi, L_inc, F, F_i, F_ii;
+    std::vector<double> W, psi, L_inc, F, F_i, F_ii, F_x, F_xi, F_xii;
   };
   FluxMap(std::string source, std::vector<double> x, std::vector<double> I, const Nodes& nodes);
 
@@ -81,8 +83,8 @@ class FluxMap {
 
  private:
   // One cell's W as sum_m sum_n C[m][n] s^m t^n, s = (x - x_j)/hx, t = (i - I_k)/hi (row-major,
-  // 4 x 6), built from the corner data by the Hermite basis.
-  using Cell = std::array<double, 24>;
+  // 6 x 6), built from the corner data by the Hermite basis.
+  using Cell = std::array<double, 36>;
   std::size_t cell_x(double x) const;
   std::size_t cell_i(double i) const;
   /// Derivative table T[p][q] = d^p/dx^p d^q/di^q W at (x, i) inside cell (jx, ki), p <= 2, q <= 3.

@@ -67,6 +67,12 @@ struct DynamicsParams {
 
   /// The paper's set-up: Table 4, the 50 mm step, T_inf = T0 = 25 C, F_E = 0.
   static DynamicsParams paper_defaults();
+  /// The coil current the amplifier commands at full command [A]: u_max times the DC
+  /// transconductance (the circuit's (R3/(R1 R5))(R7+R8)/R8, or the ideal gain): 1.87 A for the
+  /// paper's 1.1 V x 1.7 A/V. The circuit's current overshoots it only in transients.
+  double current_limit() const {
+    return ctrl.u_max * (amp.model == AmplifierModel::Ideal ? amp.ideal_gain : amp.dc_gain());
+  }
 };
 
 }  // namespace vca::dynamics
