@@ -53,10 +53,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Largest position spacing of the recommended design's map [m]: the map's x-interpolation is
-/// cubic in the co-energy (F between nodes from F at both ends and the co-energy difference,
-/// error O(h^3 F''')); 5 mm gives 14 positions over the paper's 65 mm stroke (70 solves with 5
-/// currents, about half the 131-position table sweep).
+/// Largest position spacing of the recommended design's map [m]: the map's x-interpolation is a
+/// quintic Hermite of the co-energy with F and a three-point dF/dx at the nodes (error O(h^3));
+/// 5 mm gives 14 positions over the paper's 65 mm stroke (70 solves with 5 currents, about half
+/// the 131-position table sweep).
 constexpr double kMapSpacing = 5e-3;
 
 /// The map sweep of the recommended design (T6.25): the range of @p table_sweep's positions in

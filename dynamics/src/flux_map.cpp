@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
@@ -231,15 +233,20 @@ void FluxMap::check_monotone() const {
         }
 }
 
+// The header only (the first line that is not a comment): a map with an unsolved point (NaN
+// values) is still recognised, and read_flux_map says what is wrong with it.
 bool is_flux_map_csv(const std::filesystem::path& file) {
-  try {
-    const common::CsvTable t = common::read_csv(file);
-    for (const char* c : {"x_mm", "I_A", "psi_Wb", "F_N", "coenergy_J"})
-      if (t.column(c) < 0) return false;
-    return true;
-  } catch (const common::InputError&) {
-    return false;
-  }
+  std::ifstream in(file);
+  std::string header;
+  while (std::getline(in, header))
+    if (!header.empty() && header[0] != '#') break;
+  if (!header.empty() && header.back() == '\r') header.pop_back();
+  std::vector<std::string> cols;
+  std::stringstream ss(header);
+  for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
+  for (const char* c : {"x_mm", "I_A", "psi_Wb", "F_N", "coenergy_J"})
+    if (std::find(cols.begin(), cols.end(), c) == cols.end()) return false;
+  return true;
 }
 
 namespace {
@@ -262,7 +269,15 @@ std::pair<double, double> three_point(const std::vector<double>& z, const std::v
 
 FluxMap read_flux_map(const std::filesystem::path& file) {
   const std::string src = file.string();
-  const common::CsvTable csv = common::read_csv(file);
+  common::CsvTable csv;
+  try {
+    csv = common::read_csv(file);
+  } catch (const common::InputError& e) {
+    throw common::InputError(e.file(), e.key(), e.line(),
+                             fmt::format("{} (a map must be complete: every point solved and finite; see the "
+                                         "sweep's maps.json 'failed')",
+                                         e.reason()));
+  }
   const auto x_mm = csv.values("x_mm", src), I = csv.values("I_A", src), psi = csv.values("psi_Wb", src);
   const auto F = csv.values("F_N", src), Wc = csv.values("coenergy_J", src), L_mH = csv.values("L_inc_mH", src);
   const bool has_kB = csv.column("kB_exact_Vs_per_m") >= 0, has_status = csv.column("status") >= 0;

@@ -39,8 +39,9 @@ nlohmann::json table_model_json(const DynamicsParams& p, const ActuatorTables& t
             {"electrical_state", "psi: dpsi/dt = E - R(T) i, i = i(x, psi) by the monotone inverse (T6.26)"},
             {"force", "F = dW/dx of the interpolated co-energy W(x, i), psi = dW/di: energy-consistent by "
                       "construction; at the map's nodes F, psi and L_inc are the FEA's (T6.25), (T6.27)"},
-            {"interpolation", "Hermite: quintic in i (W, psi, L_inc), cubic in x (W, F); psi C1 in x and i, "
-                              "F C1 in i and continuous in x"},
+            {"interpolation", "quintic Hermite co-energy surface in x and i (nodal W, psi, L_inc, F exact; "
+                              "their other derivatives by three-point differences of F): psi and F C1 in x and "
+                              "i, psi monotone in i (checked)"},
             {"emf_model", "not used: the map model is energy-consistent"},
             {"positions", m->x().size()},
             {"x_min_mm", m->x_lo() / common::units::mm},

@@ -45,16 +45,24 @@ const std::vector<std::pair<std::string, std::string>> kColumns = {
     {"saturated", "saturation verdict (T3.16): 1 saturated, 0 not"},
     {"status", "0 solved; 1 Newton did not converge; 2 solver breakdown (values NaN)"}};
 
+// L_app_mH only when the sweep computed it ([postproc] apparent_inductance): a map is a model
+// input, and the CSV reader takes finite numbers only.
+bool has_column(const SweepResult& r, const std::string& c) { return c != "L_app_mH" || r.post.apparent_inductance; }
+
 }  // namespace
 
 common::CsvTable map_table(const SweepResult& r) {
   common::CsvTable t;
-  for (const auto& c : kColumns) t.columns.push_back(c.first);
+  for (const auto& c : kColumns)
+    if (has_column(r, c.first)) t.columns.push_back(c.first);
   for (std::size_t q : map_order(r)) {
     const SweepRow& w = r.rows[q];
-    t.rows.push_back({w.x / mm, w.I, w.psi, w.F_lorentz, w.L_inc / common::units::mH, w.coenergy, w.K,
-                      w.L_app / common::units::mH, w.psi_magnet, w.kB_exact, w.F_stress, w.sat.sat_region_fraction,
-                      w.ok() ? (w.sat.saturated ? 1.0 : 0.0) : std::nan(""), static_cast<double>(w.status)});
+    std::vector<double> row = {w.x / mm, w.I, w.psi, w.F_lorentz, w.L_inc / common::units::mH, w.coenergy, w.K,
+                               w.L_app / common::units::mH, w.psi_magnet, w.kB_exact, w.F_stress,
+                               w.sat.sat_region_fraction, w.ok() ? (w.sat.saturated ? 1.0 : 0.0) : std::nan(""),
+                               static_cast<double>(w.status)};
+    if (!r.post.apparent_inductance) row.erase(row.begin() + 7);
+    t.rows.push_back(std::move(row));
   }
   return t;
 }
@@ -69,11 +77,13 @@ std::string map_report(const SweepResult& r) {
   J xs = J::array();
   for (double x : r.x) xs.push_back(x / mm);
   J units = J::object(), columns = J::object();
-  for (const auto& c : kColumns) columns[c.first] = c.second;
+  for (const auto& c : kColumns)
+    if (has_column(r, c.first)) columns[c.first] = c.second;
   units = {{"x_mm", "mm"},        {"I_A", "A"},         {"psi_Wb", "Wb"},           {"F_N", "N"},
            {"L_inc_mH", "mH"},    {"coenergy_J", "J"},  {"K_N_per_A", "N/A"},       {"L_app_mH", "mH"},
            {"psi_magnet_Wb", "Wb"}, {"kB_exact_Vs_per_m", "V s/m"}, {"F_stress_N", "N"},
            {"sat_region_fraction", "1"}, {"saturated", "1"}, {"status", "1"}};
+  if (!r.post.apparent_inductance) units.erase("L_app_mH");
   J failed = J::array();
   for (const auto& w : r.rows)
     if (!w.ok()) failed.push_back({{"x_mm", w.x / mm}, {"I_A", w.I}, {"status", w.status}, {"reason", w.reason}});
