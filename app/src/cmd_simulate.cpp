@@ -48,6 +48,10 @@ int run_simulate(const SimulateOptions& o) {
     common::log::info("simulate: {} s, {} loop, table {} ({} rows, {})", p.sim.duration,
                       p.ctrl.closed_loop ? "closed" : "open", table_file.string(), tables.x.size(),
                       tables.L_column);
+  if (tables.map && (p.mech.k_B || p.emf == dyn::EmfModel::Paper))
+    common::log::info("simulate: the map model is energy-consistent by construction (T6.27): emf_model{} "
+                      "not used (back-EMF dpsi/dx v and force dW/dx from the map)",
+                      p.mech.k_B ? " and k_B_V_s_per_m are" : " is");
   common::OutputDir out(o.out);  // created before the run: a bad -o fails fast
   dyn::SimHooks hooks;
   std::unique_ptr<common::Progress> bar;
