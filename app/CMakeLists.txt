@@ -9,7 +9,7 @@ add_library(vca_cli STATIC
   src/cmd_simulate.cpp src/cmd_identify.cpp
   src/cmd_render.cpp src/render_stage.cpp
   src/cmd_sweep.cpp src/sweep_frames.cpp
-  src/cmd_verify.cpp src/verify_stage.cpp)
+  src/cmd_verify.cpp src/verify_stage.cpp src/parse_options.cpp)
 target_include_directories(vca_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vca_cli PUBLIC vca::casefile vca::mesh vca::solver vca::postproc vca::render vca::design vca::dynamics CLI11::CLI11
                                      nlohmann_json::nlohmann_json)

@@ -4,6 +4,6 @@ find_package(CGAL REQUIRED)
 
 vca_add_module(mesh
   SOURCES src/geometry.cpp src/tri_mesh.cpp src/material_spec.cpp src/problem.cpp
-          src/cvca.cpp src/region_checks.cpp src/model.cpp src/mesher.cpp src/vtu.cpp src/region_measure.cpp
+          src/cvca.cpp src/region_checks.cpp src/model.cpp src/mesher.cpp src/mesh_bounds.cpp src/vtu.cpp src/region_measure.cpp
   PUBLIC_DEPS vca::common
   PRIVATE_DEPS CGAL::CGAL)

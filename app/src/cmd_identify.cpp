@@ -17,6 +17,8 @@
 
 #include "commands.hpp"
 
+#include "parse_options.hpp"
+
 namespace vca::app {
 
 namespace {
@@ -30,7 +32,9 @@ struct IdentifyOptions {
 int run_identify(const IdentifyOptions& o) {
   namespace dyn = vca::dynamics;
   if (!std::filesystem::exists(o.data)) throw common::InputError(o.data, "", 0, "data file not found");
-  if (o.mass_g < 0) throw common::InputError("", "--mass-g", 0, "must be positive");
+  // --mass-g 0 (the default) means "not given"; anything else must be a real mass.
+  if (o.mass_g != 0) check_positive_option(o.mass_g, "--mass-g", "grams");
+  check_positive_option(o.gain_A_per_V, "--gain-A-per-V", "A/V");
   const dyn::IdentData d = dyn::read_ident_data(o.data);
   common::OutputDir out(o.out);
   const dyn::IdentResult r = dyn::identify_second_order(d);

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "render_stage.hpp"
+#include "parse_options.hpp"
 #include "sweep_frames.hpp"
 
 namespace vca::app {
@@ -27,7 +28,7 @@ void register_sweep(CLI::App& app, Action& action) {
   struct Opts {
     std::string case_file;
     std::string out = "out/sweep";
-    std::vector<double> currents;
+    std::optional<std::string> currents;
     unsigned threads = 0;
     bool render = false;
     std::optional<std::string> size, window;
@@ -35,8 +36,7 @@ void register_sweep(CLI::App& app, Action& action) {
   auto o = std::make_shared<Opts>();
   cmd->add_option("CASE", o->case_file, "Case file (TOML)")->required();
   cmd->add_option("-o,--out", o->out, "Output directory")->capture_default_str();
-  cmd->add_option("--currents", o->currents, "Currents per turn [A], comma-separated (default: the case's [sweep])")
-      ->delimiter(',');
+  cmd->add_option("--currents", o->currents, "Currents per turn [A], comma-separated (default: the case's [sweep])");
   cmd->add_option("--threads", o->threads, "Worker threads (default: [postproc] threads, VCA_THREADS or the cores)");
   auto* render = cmd->add_flag("--render", o->render,
                                "Also draw one flux-density frame per position (first current): frames/frame_0000.png ... "
@@ -47,6 +47,8 @@ void register_sweep(CLI::App& app, Action& action) {
   cmd->callback([o, &action] {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
+      const std::vector<double> currents =
+          o->currents ? parse_number_list(*o->currents, "--currents") : std::vector<double>{};
       // Render options are checked before the (long) sweep: bad input writes nothing.
       std::optional<RenderSettings> rs;
       if (o->render) {
@@ -55,7 +57,7 @@ void register_sweep(CLI::App& app, Action& action) {
         if (o->window) rs->options.window = parse_window_mm(*o->window, "--window");
       }
       postproc::SweepOptions so = casefile::sweep_options(c);
-      if (!o->currents.empty()) so.currents = o->currents;
+      if (!currents.empty()) so.currents = currents;
       so.threads = o->threads;
       so.keep_solutions = o->render;
       const postproc::SweepResult r = postproc::run_sweep(c.model, so);

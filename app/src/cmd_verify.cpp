@@ -2,6 +2,8 @@
 //            [--keep] [-o DIR]: FEA verification of design candidates (issue 12).
 #include "commands.hpp"
 
+#include <optional>
+
 #include <fmt/format.h>
 
 #include <vca/casefile/case.hpp>
@@ -9,6 +11,7 @@
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
 
+#include "parse_options.hpp"
 #include "verify_stage.hpp"
 
 namespace vca::app {
@@ -21,6 +24,7 @@ void register_verify(CLI::App& app, Action& action) {
     std::string case_file;
     std::string out = "out/verify";
     VerifyRequest rq;
+    std::optional<std::string> currents;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("CASE", o->case_file, "Case file (TOML); without --pareto its own [cvca] design is verified")->required();
@@ -29,14 +33,14 @@ void register_verify(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--positions", o->rq.positions, "Screening positions over the stroke (both ends included)")
       ->capture_default_str();
-  cmd->add_option("--currents", o->rq.currents, "Currents per turn [A], comma-separated (default: each candidate's rated current)")
-      ->delimiter(',');
+  cmd->add_option("--currents", o->currents, "Currents per turn [A], comma-separated (default: each candidate's rated current)");
   cmd->add_option("--threads", o->rq.threads, "Candidates verified in parallel (default: VCA_THREADS or the cores)");
   cmd->add_flag("--keep", o->rq.keep, "Also write candidates/<index>/table.csv and sweep.json");
   cmd->add_option("-o,--out", o->out, "Output directory")->capture_default_str();
   cmd->callback([o, &action] {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
+      if (o->currents) o->rq.currents = parse_number_list(*o->currents, "--currents");
       common::OutputDir out(o->out);
       const VerifyRun run = run_verify_stage(c, o->rq, out, "");
       for (std::size_t k = 0; k < run.candidates.size(); ++k) {

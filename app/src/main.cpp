@@ -3,6 +3,8 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
 
 #include <vca/common/error.hpp>
 #include <vca/common/log.hpp>
@@ -50,6 +52,11 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
+    // The output directory is checked before any work (issue 13: `-o ''` or `-o FILE` failed
+    // with an internal error after the whole run).
+    for (const CLI::App* sub : app.get_subcommands())
+      if (const CLI::Option* out = sub->get_option_no_throw("--out"))
+        vca::common::check_output_target(out->results().empty() ? out->get_default_str() : out->results().back());
     return action ? action() : vca::common::exit_ok;
   } catch (const vca::common::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
@@ -57,6 +64,15 @@ int main(int argc, char** argv) {
   } catch (const vca::common::SolverError& e) {
     std::fprintf(stderr, "solver error: %s\n", e.what());
     return vca::common::exit_solver_error;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave cannot be read or written (permissions, a full disk, a symlink loop):
+    // the environment, not a bug.
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return vca::common::exit_input_error;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory: the problem is too large for this machine (see [mesh] "
+                         "max_elements and docs/case-format.md)\n");
+    return vca::common::exit_input_error;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
     return vca::common::exit_internal_error;

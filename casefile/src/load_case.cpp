@@ -22,6 +22,10 @@ Case load_case(const std::filesystem::path& file) {
   c.file = file;
   const std::string fname = file.string();
   const toml::table root = TomlReader::parse_file(file);
+  if (root.empty())
+    throw common::InputError(fname, "", 0,
+                             "the case file is empty (it needs a [cvca] block or [[region]] tables; "
+                             "see docs/case-format.md)");
   TomlReader top(fname, root);
   c.model = detail::read_model(top, file, c.sweep, c.mesh_spec);
   c.solver = detail::read_solver(root, fname);

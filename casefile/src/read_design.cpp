@@ -119,6 +119,14 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   s.nsga.function_tolerance = t.get_nonnegative("function_tolerance", 1e-5);
   s.nsga.constraint_tolerance = t.get_nonnegative("constraint_tolerance", 1e-6);
   s.nsga.max_generations = read_count(t, "max_generations", 5000, 1);
+  // Bounded cost: the paper's 1000 x 5000 = 5e6 evaluations of the analytic model take about a
+  // minute; 1e5 individuals (memory) and 1e8 evaluations (about 20 minutes) are the limits.
+  if (s.nsga.population > 100000)
+    t.fail("population", fmt::format("{} individuals: give at most 100000", s.nsga.population));
+  if (static_cast<double>(s.nsga.population) * static_cast<double>(s.nsga.max_generations) > 1e8)
+    t.fail("max_generations", fmt::format("population {} x max_generations {} = {:.3g} evaluations, more than 1e8",
+                                          s.nsga.population, s.nsga.max_generations,
+                                          static_cast<double>(s.nsga.population) * static_cast<double>(s.nsga.max_generations)));
   s.nsga.stall_generations = read_count(t, "stall_generations", 100, 1);
   const long long seed = t.get_int("seed", 1);
   if (seed < 0) t.fail("seed", "must be >= 0");

@@ -12,6 +12,10 @@
 
 namespace vca::casefile {
 
+namespace {
+constexpr double max_samples = 1e6;  // controller samples of one simulation (see read_dynamics)
+}  // namespace
+
 using namespace vca::dynamics;
 
 namespace {
@@ -221,6 +225,11 @@ dynamics::DynamicsParams detail::read_dynamics(const toml::table& root, const fs
     sub->finish();
   }
   if (p.sim.duration < p.ctrl.Ts) r.fail("duration_s", "must be at least one sample time");
+  // Bounded cost: at most 1e6 controller samples (100 s at the paper's 0.1 ms; each sample is a
+  // few RODAS steps and, with output_every = 1, a row of sim.csv of about 200 bytes).
+  if (const double samples = p.sim.duration / p.ctrl.Ts; !(samples <= max_samples))
+    r.fail("duration_s", fmt::format("duration {:.4g} s / sample time {:.4g} ms = {:.3g} samples, more than {:g}",
+                                     p.sim.duration, p.ctrl.Ts * 1e3, samples, max_samples));
   if (auto sub = r.sub_opt("input")) {
     parse_input(*sub, p.input, p.ctrl.closed_loop, case_file);
     sub->finish();

@@ -223,6 +223,9 @@ void read_mesh(TomlReader& top, MeshControls& m) {
   m.max_size = r.get_positive("max_size_mm", m.max_size / mm) * mm;
   m.max_segment_deg = r.get_positive("max_segment_deg", m.max_segment_deg);
   if (m.max_segment_deg > 45) r.fail("max_segment_deg", "must not exceed 45 degrees");
+  // 0.01 deg = 18 000 segments per half circle; finer arcs only cost time (mesh_bounds.hpp).
+  if (m.max_segment_deg < 0.01) r.fail("max_segment_deg", fmt::format("must be at least 0.01 degrees (got {})", m.max_segment_deg));
+  m.max_elements = r.get_positive("max_elements", m.max_elements);
   const long long order = r.get_int("order", m.order);
   if (order != 1 && order != 2) r.fail("order", fmt::format("element order must be 1 or 2 (got {})", order));
   m.order = static_cast<int>(order);
@@ -248,6 +251,8 @@ std::vector<double> read_positions(TomlReader& r, const std::string& file) {
     if (r.has("x_start_mm") || r.has("x_stop_mm") || r.has("x_step_mm"))
       r.fail("x_start_mm", "give x_mm or x_start_mm/x_stop_mm/x_step_mm, not both");
     auto v = r.get_double_array("x_mm");
+    if (v.empty()) r.fail("x_mm", "is empty: give at least one position in mm (or leave x_mm out for the default)");
+    if (v.size() > 100000) r.fail("x_mm", fmt::format("{} positions: give at most 100000", v.size()));
     for (auto& x : v) x *= mm;
     return v;
   }
@@ -255,8 +260,9 @@ std::vector<double> read_positions(TomlReader& r, const std::string& file) {
   if (!r.has("x_start_mm") && !r.has("x_stop_mm") && !r.has("x_step_mm")) return {};
   const double a = r.get_double("x_start_mm"), b = r.get_double("x_stop_mm"), h = r.get_positive("x_step_mm");
   if (b < a) r.fail("x_stop_mm", "must not be below x_start_mm");
-  const long n = std::lround(std::floor((b - a) / h + 1e-9)) + 1;
-  if (n > 100000) throw common::InputError(file, "sweep.x_step_mm", r.line_of("x_step_mm"), "more than 100000 positions");
+  const double count = std::floor((b - a) / h + 1e-9) + 1;  // may be inf for x_stop_mm = 1e308
+  if (!(count <= 100000)) throw common::InputError(file, "sweep.x_step_mm", r.line_of("x_step_mm"), fmt::format("{:.3g} positions: give at most 100000", count));
+  const long n = std::lround(count);
   std::vector<double> v;
   for (long i = 0; i < n; ++i) v.push_back((a + h * static_cast<double>(i)) * mm);
   return v;

@@ -2,7 +2,9 @@
 
 #include <vca/common/error.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <fmt/format.h>
 
 namespace vca::casefile {
@@ -11,8 +13,13 @@ TomlReader::TomlReader(std::string file, const toml::table& table, std::string p
     : file_(std::move(file)), table_(table), path_(std::move(path)) {}
 
 toml::table TomlReader::parse_file(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file))
-    throw common::InputError(file.string(), "", 0, "file not found");
+  std::error_code ec;
+  const auto st = std::filesystem::status(file, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw common::InputError(file.string(), "", 0, fmt::format("cannot open the file: {}", ec.message()));
+  if (!std::filesystem::exists(st)) throw common::InputError(file.string(), "", 0, "file not found");
+  if (std::filesystem::is_directory(st))
+    throw common::InputError(file.string(), "", 0, "is a directory, not a case file (give the .toml file)");
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
@@ -33,6 +40,37 @@ int TomlReader::line_of(const std::string& key) const {
   return static_cast<int>(n->source().begin.line);
 }
 
+namespace {
+/// Levenshtein distance between @p a and @p b (insertions, deletions, substitutions).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+/// The candidate nearest to @p word if it is a plausible misspelling: at most 2 edits, and at
+/// most a third of the word's length (so "r_mm" does not suggest "g_mm" for "x"). "" if none.
+std::string nearest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = 3;
+  for (const auto& c : candidates) {
+    if (c == word) continue;
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d && 3 * d <= std::max(word.size(), c.size())) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+}  // namespace
+
 const toml::node* TomlReader::node(const std::string& key) const { return table_.get(key); }
 
 void TomlReader::fail(const std::string& key, const std::string& reason) const {
@@ -43,6 +81,17 @@ const toml::node& TomlReader::require(const std::string& key) {
   used_.insert(key);
   const toml::node* n = node(key);
   if (n == nullptr) {
+    // A misspelt required key: report the misspelling, not only the absence.
+    std::vector<std::string> unknown;
+    for (const auto& [k, v] : table_)
+      if (!used_.count(std::string(k.str()))) unknown.emplace_back(k.str());
+    // Short keys one letter apart are usually siblings (x1_mm / x2_mm, r_m_mm / l_m_mm), not typos.
+    std::string typo = nearest(key, unknown);
+    if (typo.size() == key.size() && key.size() <= 6 && edit_distance(typo, key) == 1) typo.clear();
+    if (!typo.empty())
+      throw common::InputError(file_, key_path(typo), line_of(typo),
+                               fmt::format("unknown key '{}' \u2014 did you mean '{}'? (required key '{}' is missing)",
+                                           typo, key, key));
     // Point at the table header line when the key is missing.
     throw common::InputError(file_, key_path(key), static_cast<int>(table_.source().begin.line),
                      "missing required key");
@@ -235,9 +284,11 @@ void TomlReader::accept(const std::string& key) { used_.insert(key); }
 void TomlReader::finish() const {
   for (const auto& [k, v] : table_) {
     const std::string key(k.str());
-    if (!used_.count(key))
-      throw common::InputError(file_, key_path(key), static_cast<int>(v.source().begin.line),
-                       "unknown key (misspelt, or not valid in this section)");
+    if (used_.count(key)) continue;
+    const std::string guess = nearest(key, std::vector<std::string>(used_.begin(), used_.end()));
+    throw common::InputError(file_, key_path(key), static_cast<int>(v.source().begin.line),
+                             guess.empty() ? std::string("unknown key (misspelt, or not valid in this section)")
+                                           : fmt::format("unknown key '{}' \u2014 did you mean '{}'?", key, guess));
   }
 }
 

@@ -45,6 +45,8 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 CsvTable read_csv(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file.string(), "", 0, "is a directory, not a CSV file");
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), "", 0, "cannot open file");
   return parse_csv(in, file.string());
@@ -58,6 +60,14 @@ CsvTable parse_csv(std::istream& in, const std::string& source) {
   bool have_header = false;
   while (std::getline(in, line)) {
     ++lineno;
+    if (lineno == 1 && line.size() >= 2 &&
+        ((line[0] == '\xFF' && line[1] == '\xFE') || (line[0] == '\xFE' && line[1] == '\xFF')))
+      throw InputError(file.string(), "", 1, "the file is UTF-16 encoded; save it as UTF-8 (or ASCII) text");
+    if (line.find('\0') != std::string::npos)
+      throw InputError(file.string(), "", lineno,
+                       "the line holds NUL bytes: the file is UTF-16 or binary, not UTF-8 (or ASCII) text");
+    // A UTF-8 byte-order mark (as some spreadsheets write) is not part of the first column's name.
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
     const auto cells = split(s);
@@ -80,7 +90,7 @@ CsvTable parse_csv(std::istream& in, const std::string& source) {
       const double v = std::strtod(cells[i].c_str(), &end);
       if (cells[i].empty() || end == nullptr || *end != '\0' || !std::isfinite(v))
         throw InputError(file.string(), t.columns[i], lineno,
-                         fmt::format("'{}' is not a finite number", cells[i]));
+                         fmt::format("'{}' is not a finite number", clip(cells[i])));
       row.push_back(v);
     }
     t.rows.push_back(std::move(row));

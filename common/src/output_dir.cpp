@@ -3,6 +3,8 @@
 #include <vca/common/error.hpp>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <random>
@@ -28,7 +30,36 @@ std::string unique_suffix() {
 }
 }  // namespace
 
+void check_output_target(const fs::path& dir) {
+  if (dir.empty()) throw InputError("", "-o", 0, "the output directory is empty: give a directory name");
+  for (const auto& part : dir)
+    if (part.string().size() > 255)
+      throw InputError("", "-o", 0,
+                       fmt::format("the name '{}' is {} bytes long, above the file-system limit of 255",
+                                   clip(part.string(), 60), part.string().size()));
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError("", "-o", 0, fmt::format("cannot use '{}': {}", clip(dir.string(), 200), ec.message()));
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw InputError("", "-o", 0,
+                     fmt::format("'{}' exists and is not a directory: give a directory name", clip(dir.string(), 200)));
+  // The nearest ancestor that exists must be a directory (else create_directories fails late).
+  for (fs::path a = dir.parent_path(); !a.empty(); a = a.parent_path()) {
+    const fs::file_status sa = fs::status(a, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      throw InputError("", "-o", 0, fmt::format("cannot use '{}': {}", clip(a.string(), 200), ec.message()));
+    if (fs::exists(sa)) {
+      if (!fs::is_directory(sa))
+        throw InputError("", "-o", 0, fmt::format("'{}' is not a directory", clip(a.string(), 200)));
+      break;
+    }
+    if (a == a.parent_path()) break;
+  }
+}
+
 OutputDir::OutputDir(fs::path dir) : dir_(std::move(dir)) {
+  check_output_target(dir_);
   const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(parent, ec);
@@ -56,11 +87,13 @@ fs::path OutputDir::staged(const std::string& name) const { return staging_ / na
 void OutputDir::write(const std::string& name, const std::function<void(std::ostream&)>& fill) {
   const fs::path p = staged(name);
   fs::create_directories(p.parent_path());
+  errno = 0;
   std::ofstream out(p, std::ios::binary);
-  if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", p.string()));
+  if (!out) throw InputError("", "-o", 0, fmt::format("cannot write '{}': {}", p.string(), std::strerror(errno)));
   fill(out);
   out.flush();
-  if (!out) throw std::runtime_error(fmt::format("error while writing '{}'", p.string()));
+  // A full disk or a quota: the run's outputs cannot be written; the staging is removed.
+  if (!out) throw InputError("", "-o", 0, fmt::format("error while writing '{}': {}", p.string(), std::strerror(errno)));
 }
 
 void OutputDir::write_text(const std::string& name, const std::string& text) {
@@ -69,6 +102,15 @@ void OutputDir::write_text(const std::string& name, const std::string& text) {
 
 void OutputDir::commit() {
   if (committed_) return;
+  try {
+    commit_files();
+  } catch (const fs::filesystem_error& e) {
+    throw InputError("", "-o", 0, fmt::format("cannot move the outputs into '{}': {}", dir_.string(), e.code().message()));
+  }
+  committed_ = true;
+}
+
+void OutputDir::commit_files() {
   fs::create_directories(dir_);
   // Move files (recursively) into place; each rename is atomic on one filesystem.
   for (auto it = fs::recursive_directory_iterator(staging_); it != fs::recursive_directory_iterator();
@@ -82,20 +124,19 @@ void OutputDir::commit() {
       fs::rename(it->path(), target);
     }
   }
-  committed_ = true;
 }
 
 void write_file_atomic(const fs::path& path, const std::function<void(std::ostream&)>& fill) {
   const fs::path tmp = path.parent_path() / fmt::format(".{}.tmp-{}", path.filename().string(), unique_suffix());
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp.string()));
+    if (!out) throw InputError(tmp.string(), "", 0, fmt::format("cannot write: {}", std::strerror(errno)));
     fill(out);
     out.flush();
     if (!out) {
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw std::runtime_error(fmt::format("error while writing '{}'", tmp.string()));
+      throw InputError(tmp.string(), "", 0, fmt::format("error while writing: {}", std::strerror(errno)));
     }
   }
   fs::rename(tmp, path);

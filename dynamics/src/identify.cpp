@@ -1,5 +1,6 @@
 #include <vca/dynamics/identify.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -27,6 +28,12 @@ IdentData read_ident_data(const std::filesystem::path& file) {
       throw common::InputError(src, "t_s", 0,
                        fmt::format("samples must be uniformly spaced (step {} s at row {}, mean {} s)",
                                    d.t[i] - d.t[i - 1], i + 1, Ts));
+  // Nothing to identify without an excitation or without a response: the fit would be any
+  // plant at all (a constant x is matched exactly by x0 alone, "fit 100 %").
+  if (std::all_of(d.V.begin(), d.V.end(), [](double v) { return v == 0; }))
+    throw common::InputError(src, "V_cmd_V", 0, "the command is zero throughout: no excitation, nothing to identify");
+  if (std::all_of(d.x.begin(), d.x.end(), [&](double v) { return v == d.x.front(); }))
+    throw common::InputError(src, "x_mm", 0, "the position does not change: the data hold no response to identify");
   return d;
 }
 

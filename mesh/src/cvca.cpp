@@ -4,6 +4,7 @@
 #include <vca/common/units.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -51,6 +52,21 @@ void CvcaParams::validate(const std::string& file) const {
                                  s / common::units::mm, (x3 + l_m) / common::units::mm));
   check_in_stroke(x, s, file, "cvca.x_mm");
   if (current_given && !(std::abs(I) >= 0)) throw common::InputError(file, "cvca.I_A", 0, "must be a number");
+  if (!(N <= max_turns)) throw common::InputError(file, "cvca.N", 0, fmt::format("{:g} turns exceed the limit of {:g}", N, max_turns));
+  const double J_gross = current_given ? N * I / coil_area() : J;
+  if (!(std::abs(J_gross) <= max_current_density))
+    throw common::InputError(file, current_given ? "cvca.I_A" : "cvca.J_A_per_mm2", 0,
+                             fmt::format("current density {:.4g} A/mm^2 is above the physical limit {:g} A/mm^2",
+                                         J_gross / common::units::A_per_mm2, max_current_density / common::units::A_per_mm2));
+  // Lengths between 1 um and 10 m: the mesher's proportions (mesh_bounds.hpp) need the parts
+  // within a factor 1e6 of each other, and nothing outside this range is a voice-coil actuator.
+  const std::pair<double, const char*> lengths[] = {{r, "r_mm"}, {g, "g_mm"}, {r_m, "r_m_mm"}, {l_m, "l_m_mm"},
+                                                    {l, "l_mm"}, {s, "s_mm"}, {x1, "x1_mm"}, {x2, "x2_mm"},
+                                                    {x3, "x3_mm"}};
+  for (const auto& [v, key] : lengths)
+    if (v < 1e-6 || v > 10)
+      throw common::InputError(file, fmt::format("cvca.{}", key), 0,
+                               fmt::format("{:g} mm is outside the sane range [0.001, 10000] mm", v / common::units::mm));
 }
 
 // Regions of paper_cvca.md, "Regions". Magnet along +z by default; coil moves with x.

@@ -15,6 +15,9 @@
 #include <vca/common/error.hpp>
 #include <vca/common/log.hpp>
 
+#include <vca/mesh/mesh_bounds.hpp>
+#include "size_field.hpp"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
@@ -41,29 +44,7 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
 using CPoint = K::Point_2;
 
-/// Local size field h(p) [m] (see the header comment).
-class SizeField {
- public:
-  struct Source {
-    Box box;
-    double h;
-  };
-  SizeField(std::vector<Source> sources, double h_max, double grading)
-      : sources_(std::move(sources)), h_max_(h_max), grading_(grading) {}
-  double operator()(double r, double z) const {
-    double h = h_max_;
-    for (const auto& s : sources_) {
-      const double dr = std::max({s.box.r0 - r, 0.0, r - s.box.r1});
-      const double dz = std::max({s.box.z0 - z, 0.0, z - s.box.z1});
-      h = std::min(h, s.h + grading_ * std::sqrt(dr * dr + dz * dz));
-    }
-    return h;
-  }
-
- private:
-  std::vector<Source> sources_;
-  double h_max_, grading_;
-};
+using detail::SizeField;
 
 /// Standalone criteria (NOTES-deps.md: deriving from Delaunay_mesh_size_criteria_2, a virtual
 /// base, silently resets the angle bound). Quality = (squared min sine, squared size ratio).
@@ -142,8 +123,18 @@ class Pslg {
   void edge(int a, int b) {
     if (a != b) edges_.emplace_back(std::min(a, b), std::max(a, b));
   }
-  /// Split every edge at the vertices lying on it, then remove duplicates.
+  /// Split every edge at the vertices lying on it, then remove duplicates. Candidates are found
+  /// in the vertices sorted by r, between the edge's r-range (+- tol): O(E log V + hits), not
+  /// O(E V), so fine arcs (thousands of vertices) cost no more than a coarse geometry.
   std::vector<std::pair<int, int>> split_edges() const {
+    std::vector<int> by_r(pts_.size());
+    for (std::size_t k = 0; k < pts_.size(); ++k) by_r[k] = static_cast<int>(k);
+    std::sort(by_r.begin(), by_r.end(), [&](int a, int b) {
+      const double ra = pts_[static_cast<std::size_t>(a)].x(), rb = pts_[static_cast<std::size_t>(b)].x();
+      return ra != rb ? ra < rb : a < b;
+    });
+    std::vector<double> r_sorted;
+    for (int k : by_r) r_sorted.push_back(pts_[static_cast<std::size_t>(k)].x());
     std::vector<std::pair<int, int>> out;
     for (const auto& [a, b] : edges_) {
       const Point& pa = pts_[static_cast<std::size_t>(a)];
@@ -153,13 +144,15 @@ class Pslg {
       std::vector<std::pair<double, int>> on;
       const Box bb{std::min(pa.x(), pb.x()) - tol_, std::max(pa.x(), pb.x()) + tol_,
                    std::min(pa.y(), pb.y()) - tol_, std::max(pa.y(), pb.y()) + tol_};
-      for (std::size_t k = 0; k < pts_.size(); ++k) {
-        if (static_cast<int>(k) == a || static_cast<int>(k) == b) continue;
-        const Point& p = pts_[k];
+      const auto first = std::lower_bound(r_sorted.begin(), r_sorted.end(), bb.r0);
+      for (auto it = first; it != r_sorted.end() && *it <= bb.r1; ++it) {
+        const int k = by_r[static_cast<std::size_t>(it - r_sorted.begin())];
+        if (k == a || k == b) continue;
+        const Point& p = pts_[static_cast<std::size_t>(k)];
         if (!bb.contains(p)) continue;
         const double t = (p - pa).dot(d) / len2;
         if (t <= 0 || t >= 1) continue;
-        if ((pa + t * d - p).norm() <= tol_) on.emplace_back(t, static_cast<int>(k));
+        if ((pa + t * d - p).norm() <= tol_) on.emplace_back(t, k);
       }
       std::sort(on.begin(), on.end());
       int prev = a;
@@ -204,6 +197,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
   const MeshControls& mc = pb.mesh;
   if (!(mc.size > 0) || !(mc.max_size > 0))
     throw common::InputError(pb.name, "mesh.size_mm", 0, "mesh size not set (load the problem through load_case)");
+  check_mesh_bounds(pb, pb.name);  // load_case checked it already; a Problem built in code is checked here
   const double max_seg = mc.max_segment_deg * std::numbers::pi / 180;
 
   // --- 1. Planar straight-line graph.
@@ -245,18 +239,7 @@ TriMesh generate_mesh(const Problem& pb, MeshStats* stats) {
   for (const auto& [a, b] : g.split_edges())
     cdt.insert_constraint(vh[static_cast<std::size_t>(a)], vh[static_cast<std::size_t>(b)]);
 
-  std::vector<SizeField::Source> sources;
-  for (const auto& r : pb.regions) {
-    auto it = mc.region_size.find(r.name);
-    sources.push_back({r.boundary.bounding_box(), it != mc.region_size.end() ? it->second : mc.size});
-  }
-  for (const auto& c : pb.coils) {
-    if (!c.window) continue;
-    auto it = mc.region_size.find(c.name);
-    if (it != mc.region_size.end()) sources.push_back({*c.window, it->second});
-  }
-  for (const auto& f : mc.refine) sources.push_back({f.box, f.size});
-  const SizeField h(std::move(sources), mc.max_size, mc.grading);
+  const SizeField h = detail::make_size_field(pb);
   const Criteria criteria(mc.min_angle_deg, &h);
   {
     CGAL::Delaunay_mesher_2<CDT, Criteria> mesher(cdt, criteria);

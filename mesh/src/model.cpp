@@ -8,6 +8,7 @@
 
 #include <vca/common/error.hpp>
 #include <vca/common/units.hpp>
+#include <vca/mesh/mesh_bounds.hpp>
 
 namespace vca::mesh {
 
@@ -40,6 +41,16 @@ void complete_boundary(BoundarySpec& b, const Box& model, const std::string& fil
   }
 }
 
+/// The semicircle (centre and radius set) or box of @p b contains the box @p model.
+bool domain_encloses(const BoundarySpec& b, const Box& model) {
+  if (b.shape == DomainShape::Semicircle) {
+    const double zc = *b.center_z;
+    return std::max(std::hypot(model.r1, model.z0 - zc), std::hypot(model.r1, model.z1 - zc)) < b.radius;
+  }
+  const Box& d = *b.box;
+  return model.r1 <= d.r1 && model.z0 >= d.z0 && model.z1 <= d.z1;
+}
+
 void apply_mesh_defaults(MeshControls& m, const Box& model, const BoundarySpec& b) {
   const double L = std::max(model.r1 - model.r0, model.z1 - model.z0);
   if (m.size == 0) m.size = L / 30;  // about 30 elements across the model
@@ -55,6 +66,7 @@ void complete_domain(Problem& pb, const Box& extent, const std::string& source) 
   complete_boundary(pb.boundary, extent, source);
   apply_mesh_defaults(pb.mesh, extent, pb.boundary);
   pb.finalise(source);
+  check_mesh_bounds(pb, source);
 }
 
 Model cvca_model(const CvcaParams& p, const std::map<std::string, MaterialSpec>& materials,
@@ -108,9 +120,22 @@ Problem Model::problem_at(double x, CoilModel model) const {
 }
 
 void Model::check_position(double x, const std::string& key) const {
-  if (cvca) check_in_stroke(x, cvca->s, source, key);
-  else if (!std::isfinite(x))
+  if (cvca) {
+    check_in_stroke(x, cvca->s, source, key);
+    return;
+  }
+  if (!std::isfinite(x))
     throw common::InputError(source, key, 0, fmt::format("coil position {} is not a finite number of mm", x / common::units::mm));
+  // A generic case: the moving regions at x must stay inside the domain fixed for the case
+  // (issue 13: `--x 1000` solved with the coil a metre outside it). Checked once the domain is
+  // complete; before that (load_case's own positions) the domain is made to enclose them.
+  const BoundarySpec& b = base.boundary;
+  const bool complete = b.shape == DomainShape::Semicircle ? (b.radius > 0 && b.center_z.has_value()) : b.box.has_value();
+  if (!complete || x == default_x()) return;
+  if (!domain_encloses(b, problem_at(x).model_box()))
+    throw common::InputError(source, key, 0,
+                             fmt::format("coil position {} mm moves a region outside the domain (give positions within "
+                                         "the case's sweep, or a larger [boundary] radius_mm)", x / mm));
 }
 
 }  // namespace vca::mesh

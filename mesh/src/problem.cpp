@@ -33,6 +33,29 @@ Box Problem::model_box() const {
   return b;
 }
 
+namespace {
+/// "unknown material 'x' (known: 'air', 'copper', ...)": the names a user can choose from.
+std::string unknown_material(const std::string& name, const std::map<std::string, MaterialSpec>& materials) {
+  std::string known;
+  for (const auto& [k, m] : materials) {
+    (void)m;
+    known += known.empty() ? fmt::format("'{}'", k) : fmt::format(", '{}'", k);
+  }
+  return fmt::format("unknown material '{}' (known: {})", common::clip(name), common::clip(known, 400));
+}
+}  // namespace
+
+void check_coil_current(const Coil& coil, double I, const std::string& file, const std::string& key) {
+  if (!std::isfinite(I))
+    throw common::InputError(file, key, 0, fmt::format("current {} A of coil '{}' is not a finite number", I, coil.name));
+  const double J = coil.turns * I / coil.area;
+  if (!(std::abs(J) <= max_current_density))
+    throw common::InputError(file, key, 0,
+                             fmt::format("current {:.4g} A per turn gives a current density of {:.4g} A/mm^2 in coil "
+                                         "'{}', above the physical limit {:g} A/mm^2",
+                                         I, J / 1e6, coil.name, max_current_density / 1e6));
+}
+
 void Problem::finalise(const std::string& file) {
   if (regions.empty()) throw common::InputError(file, "region", 0, "the problem has no regions");
   check_region_geometry(*this, file);
@@ -40,7 +63,7 @@ void Problem::finalise(const std::string& file) {
     const Region& r = regions[i];
     const std::string key = fmt::format("region '{}'", r.name);
     if (!materials.count(r.material))
-      throw common::InputError(file, key, 0, fmt::format("unknown material '{}'", r.material));
+      throw common::InputError(file, key, 0, unknown_material(r.material, materials));
     if (r.boundary.vertices.size() < 3) throw common::InputError(file, key, 0, "polygon has fewer than 3 vertices");
     if (r.boundary.signed_area() <= 0) throw common::InputError(file, key, 0, "polygon is not counter-clockwise or has zero area");
     for (const auto& v : r.boundary.vertices)
@@ -50,12 +73,14 @@ void Problem::finalise(const std::string& file) {
       if (regions[j].name == r.name) throw common::InputError(file, key, 0, "duplicate region name");
   }
   if (!materials.count(background_material))
-    throw common::InputError(file, "background_material", 0, fmt::format("unknown material '{}'", background_material));
+    throw common::InputError(file, "background_material", 0, unknown_material(background_material, materials));
   for (auto& c : coils) {
     const std::string key = fmt::format("coil '{}'", c.name);
     if (c.region < 0 || c.region >= static_cast<int>(regions.size()))
       throw common::InputError(file, key, 0, "coil refers to no region");
     if (!(c.turns > 0)) throw common::InputError(file, key, 0, "turns must be positive");
+    if (!(c.turns <= max_turns))
+      throw common::InputError(file, key, 0, fmt::format("{:g} turns exceed the limit of {:g}", c.turns, max_turns));
     const Region& r = regions[static_cast<std::size_t>(c.region)];
     if (materials.at(r.material).is_magnetic() || materials.at(r.material).kind == MaterialKind::PermanentMagnet)
       throw common::InputError(file, key, 0,
@@ -71,10 +96,17 @@ void Problem::finalise(const std::string& file) {
     } else {
       c.area = r.boundary.signed_area();
     }
+    check_coil_current(c, c.current, file, key);
   }
-  for (const auto& m : magnets) {
+  for (std::size_t k = 0; k < magnets.size(); ++k) {
+    const Magnet& m = magnets[k];
     if (m.region < 0 || m.region >= static_cast<int>(regions.size()))
       throw common::InputError(file, "magnet", 0, "magnet refers to no region");
+    for (std::size_t j = 0; j < k; ++j)
+      if (magnets[j].region == m.region)
+        throw common::InputError(file, fmt::format("magnet[{}]", k), 0,
+                                 fmt::format("region '{}' already has a [[magnet]] table (magnet[{}]): give one "
+                                             "direction per magnet region", regions[static_cast<std::size_t>(m.region)].name, j));
     const Region& r = regions[static_cast<std::size_t>(m.region)];
     if (materials.at(r.material).kind != MaterialKind::PermanentMagnet)
       throw common::InputError(file, fmt::format("magnet '{}'", r.name), 0,

@@ -56,6 +56,15 @@ void check_region_geometry(const Problem& pb, const std::string& file) {
     for (std::size_t i = 0; i < n; ++i)
       if ((v[(i + 1) % n] - v[i]).norm() < eps)
         throw common::InputError(file, key, 0, fmt::format("repeated vertex {} (zero-length edge)", i + 1));
+    // A zero-width spike: the boundary runs out to vertex i and straight back along itself
+    // (edges collinear and opposite). The polygon is then not simple, though no edges cross.
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point e1 = v[i] - v[(i + n - 1) % n], e2 = v[(i + 1) % n] - v[i];
+      const double c = e1.x() * e2.y() - e1.y() * e2.x();
+      if (e1.dot(e2) < 0 && std::abs(c) <= eps * std::max(e1.norm(), e2.norm()))
+        throw common::InputError(file, key, 0,
+                                 fmt::format("zero-width spike at vertex {}: the boundary turns back along itself", i + 1));
+    }
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge

@@ -149,6 +149,20 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
                        fmt::format("positions must be strictly increasing ({} mm after {} mm)", res.x[i] / common::units::mm,
                                    res.x[i - 1] / common::units::mm));
   for (double x : res.x) c.check_position(x, "sweep");
+  // Positions closer than 1e-4 of the model's height give no usable difference quotient
+  // (F_virtual = -dW/dx is then round-off and mesh noise divided by a tiny dx).
+  {
+    const mesh::Box mb = c.base.model_box();
+    const double dx_min = min_relative_spacing * (mb.z1 - mb.z0);
+    for (std::size_t i = 1; i < res.x.size(); ++i)
+      if (res.x[i] - res.x[i - 1] < dx_min)
+        throw common::InputError(file, "sweep.x_mm", 0,
+                                 fmt::format("positions {} mm and {} mm are {:.3g} mm apart, closer than the smallest "
+                                             "spacing {:.3g} mm ({:g} of the model's height)",
+                                             res.x[i - 1] / common::units::mm, res.x[i] / common::units::mm,
+                                             (res.x[i] - res.x[i - 1]) / common::units::mm, dx_min / common::units::mm,
+                                             min_relative_spacing));
+  }
   for (const auto& r : c.base.regions)
     if (r.moves)
       throw common::InputError(file, fmt::format("region '{}'", r.name), 0,
@@ -167,6 +181,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
 
   if (!options.currents.empty()) res.currents = options.currents;
   else res.currents = {c.cvca ? c.cvca->current() : coil0.current};
+  for (double I : res.currents) mesh::check_coil_current(coil0, I, file, "sweep.currents_A (or --currents)");
 
   const unsigned threads_req = options.threads ? options.threads : (po.threads ? po.threads : common::default_thread_count());
   // One solve per core: OpenBLAS threads would oversubscribe the cores and make supernodal

@@ -5,5 +5,5 @@ target_compile_definitions(test_app PRIVATE VCA_EXE="$<TARGET_FILE:vca>")
 add_dependencies(test_app vca)
 
 # vca simulate / vca identify driven in-process through CLI11 (issue 7).
-vca_add_gtest(test_app_dynamics SOURCES test_cmd_dynamics.cpp
+vca_add_gtest(test_app_dynamics SOURCES test_cmd_dynamics.cpp test_parse_options.cpp
               DEPS vca_cli nlohmann_json::nlohmann_json)

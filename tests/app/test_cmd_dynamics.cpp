@@ -136,3 +136,30 @@ TEST(CmdIdentify, FitsChirpData) {
   EXPECT_TRUE(fs::exists(d / "out" / "fit.png"));
   EXPECT_TRUE(fs::exists(d / "out" / "fit.csv"));
 }
+
+// Issue 13: identify on data without an excitation reported "fit 100 %"; --gain-A-per-V and
+// --mass-g accepted 0, negative and nan. Each is now exit 2 with nothing written.
+TEST(CmdIdentify, NoExcitationAndBadOptionsAreInputErrors) {
+  const fs::path d = scratch("ident_bad");
+  vca::common::CsvTable t;
+  t.columns = {"t_s", "V_cmd_V", "x_mm"};
+  for (int k = 0; k < 100; ++k) t.rows.push_back({k * 1e-3, 0.0, 1.0});
+  {
+    std::ofstream o(d / "flat.csv");
+    vca::common::write_csv(o, t);
+  }
+  EXPECT_THROW(run_cli({"identify", (d / "flat.csv").string(), "-o", (d / "out").string()}), vca::common::InputError);
+  // A command that never moves the actuator: no response.
+  for (auto& row : t.rows) row[1] = 0.1 * std::sin(row[0] * 100);
+  {
+    std::ofstream o(d / "still.csv");
+    vca::common::write_csv(o, t);
+  }
+  EXPECT_THROW(run_cli({"identify", (d / "still.csv").string(), "-o", (d / "out").string()}), vca::common::InputError);
+  for (const char* g : {"0", "-1.7", "nan"})
+    EXPECT_THROW(run_cli({"identify", (d / "still.csv").string(), "-o", (d / "out").string(), "--gain-A-per-V", g}),
+                 vca::common::InputError) << g;
+  EXPECT_THROW(run_cli({"identify", (d / "still.csv").string(), "-o", (d / "out").string(), "--mass-g", "nan"}),
+               vca::common::InputError);
+  EXPECT_FALSE(fs::exists(d / "out"));
+}

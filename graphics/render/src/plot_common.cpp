@@ -151,7 +151,8 @@ std::vector<double> flux_levels(double psi_min, double psi_max, const PlotOption
   std::vector<double> levels;
   if (!(dpsi > 0) || !(psi_max > psi_min)) return levels;
   const double k0 = std::ceil(psi_min / dpsi), k1 = std::floor(psi_max / dpsi);
-  if (k1 - k0 > 2000) throw common::InputError("", "", 0, "render: more than 2000 flux lines in view; raise flux_per_line");
+  // Negated so that a non-finite count (flux_per_line = 1e-300 makes psi / dpsi overflow) fails too.
+  if (!(k1 - k0 <= 2000)) throw common::InputError("", "", 0, "render: more than 2000 flux lines in view; raise flux_per_line");
   const double eps = 1e-9 * (psi_max - psi_min);
   for (double k = k0; k <= k1; k += 1)
     if (k * dpsi > psi_min + eps && k * dpsi < psi_max - eps) levels.push_back(k * dpsi);

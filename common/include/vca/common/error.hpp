@@ -39,6 +39,10 @@ class InternalError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+/// @p s cut to at most @p max bytes (at a UTF-8 character boundary) with "... (N characters)"
+/// appended when cut: a 5 000-character value is not echoed whole in a message.
+std::string clip(const std::string& s, std::size_t max = 80);
+
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_input_error = 2;
 inline constexpr int exit_solver_error = 3;

@@ -28,10 +28,16 @@ class OutputDir {
   const std::filesystem::path& final_dir() const { return dir_; }
 
  private:
+  void commit_files();
   std::filesystem::path dir_;
   std::filesystem::path staging_;
   bool committed_ = false;
 };
+
+/// The checks of an output directory named on the command line (-o), made before any work:
+/// not empty, not an existing file, every name component at most 255 bytes, no symlink loop, and
+/// the nearest existing ancestor a directory. Throws InputError (key "-o") saying which.
+void check_output_target(const std::filesystem::path& dir);
 
 /// Write one file atomically: fill a temporary in the same directory, then rename over @p path.
 void write_file_atomic(const std::filesystem::path& path,

@@ -25,8 +25,9 @@ struct Model {
   /// The stroke [0, s] of a CVCA; generic cases have none.
   std::optional<double> stroke() const { return cvca ? std::optional(cvca->s) : std::nullopt; }
   /// The one check of a coil position @p x [m] given under @p key (e.g. "--x", "sweep"): a finite
-  /// number, and for a CVCA inside the stroke [0, s] (check_in_stroke). Throws InputError naming
-  /// @p key and this model's source file.
+  /// number; for a CVCA inside the stroke [0, s] (check_in_stroke); for a generic case, once the
+  /// domain is complete, with every moving region inside it. Throws InputError naming @p key and
+  /// this model's source file.
   void check_position(double x, const std::string& key) const;
 };
 

@@ -60,6 +60,9 @@ struct MeshControls {
   double max_size = 0;        ///< cap in the background air [m]; 0 = automatic
   double max_segment_deg = 5; ///< arc discretisation [deg]
   int order = 2;              ///< element order 1 or 2
+  /// Refuse to mesh above this estimated triangle count (mesh_bounds.hpp): 2e6 P2 triangles take
+  /// about 5 GB and a few minutes to solve on 2 cores; the bundled cases need 2.5e3-6e3.
+  double max_elements = 2e6;
   std::map<std::string, double> region_size;  ///< per-region size [m]
   struct Refine {
     Box box;
@@ -67,6 +70,18 @@ struct MeshControls {
   };
   std::vector<Refine> refine;  ///< local size inside boxes [m]
 };
+
+/// Largest gross current density accepted [A/m^2] = 1e5 A/mm^2: a thousand times a continuously
+/// rated copper winding and far beyond a short pulse; a value above it is a typo, and near 1e300
+/// it overflows the load to inf (issue 13).
+inline constexpr double max_current_density = 1e11;
+/// Most turns accepted [-]: 1e9 turns of the thinnest wire fill square metres; above it the flux
+/// linkage N * Phi and the inductances overflow.
+inline constexpr double max_turns = 1e9;
+
+/// The one check of a coil's current: finite, and |N I / A| <= max_current_density. Throws
+/// InputError naming @p file and @p key, the current density in A/mm^2 and the bound.
+void check_coil_current(const Coil& coil, double I, const std::string& file, const std::string& key);
 
 struct Problem {
   std::string name;

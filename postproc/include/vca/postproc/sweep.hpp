@@ -29,6 +29,10 @@
 
 namespace vca::postproc {
 
+/// Smallest spacing of sweep positions relative to the model's height (1e-4: 7 um on the paper's
+/// actuator, 1/70 of its 0.5 mm step): closer positions make F_virtual a quotient of noise.
+inline constexpr double min_relative_spacing = 1e-4;
+
 struct SweepOptions {
   std::vector<double> x;         ///< positions [m] (strictly increasing; at least one)
   /// Currents per turn [A] in the coil's reference direction (cvca: current_direction; generic:
