@@ -9,16 +9,23 @@
 #include <vca/common/error.hpp>
 #include <vca/common/units.hpp>
 
+#include <vca/mesh/problem.hpp>
+
 namespace vca::casefile {
 
 using namespace vca::design;
 
 namespace {
 
-Interval read_interval(TomlReader& t, const std::string& base, double lo, double hi, double scale) {
+/// [base_min, base_max] in the file's unit (x scale -> SI); base_max at most @p limit (file unit):
+/// the optimiser samples the interval, so it must be finite after scaling (issue 13:
+/// J_A_per_mm2_max = 1e308 overflowed to inf and was an internal error).
+Interval read_interval(TomlReader& t, const std::string& base, double lo, double hi, double scale, double limit) {
   Interval iv;
   iv.lo = t.get_nonnegative(base + "_min", lo) * scale;
-  iv.hi = t.get_positive(base + "_max", hi) * scale;
+  const double hi_given = t.get_positive(base + "_max", hi);
+  if (!(hi_given <= limit)) t.fail(base + "_max", fmt::format("{:g} is above the largest accepted, {:g}", hi_given, limit));
+  iv.hi = hi_given * scale;
   if (!(iv.hi > iv.lo))
     t.fail(base + "_max", fmt::format("must exceed {}_min ({} <= {})", base, iv.hi / scale, iv.lo / scale));
   return iv;
@@ -61,10 +68,13 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   }
 
   // Table 1.
-  s.bounds.B_g = read_interval(t, "B_g_T", 0.0, 2.0, 1.0);
-  s.bounds.J = read_interval(t, "J_A_per_mm2", 0.0, 6.5, common::units::A_per_mm2);
-  s.bounds.l_m = read_interval(t, "l_m_mm", 0.0, 900.0, common::units::mm);
-  s.bounds.l = read_interval(t, "l_mm", 0.0, 90.0, common::units::mm);
+  // Limits: 10 T (no iron circuit carries more), the coil's 1e5 A/mm^2 (mesh::max_current_density)
+  // and 10 m (the [cvca] length range).
+  s.bounds.B_g = read_interval(t, "B_g_T", 0.0, 2.0, 1.0, 10.0);
+  s.bounds.J = read_interval(t, "J_A_per_mm2", 0.0, 6.5, common::units::A_per_mm2,
+                             mesh::max_current_density / common::units::A_per_mm2);
+  s.bounds.l_m = read_interval(t, "l_m_mm", 0.0, 900.0, common::units::mm, 1e4);
+  s.bounds.l = read_interval(t, "l_mm", 0.0, 90.0, common::units::mm, 1e4);
 
   // Constraints g3-g6 and the coil data of section 2.1.
   s.spec.F = t.get_positive("F_N", 15.0);

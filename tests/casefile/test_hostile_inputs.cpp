@@ -219,3 +219,9 @@ TEST(Issue13, GenericPositionOutsideTheDomainIsRefused) {
   EXPECT_NO_THROW(c.model.check_position(5e-3, "--x"));
   for (double x : {1.0, 1e3, -1.0}) EXPECT_THROW(c.model.check_position(x, "--x"), common::InputError) << x;
 }
+
+TEST(Issue13, DesignBoundsMustBeFiniteAfterScaling) {
+  // J_A_per_mm2_max = 1e308 became inf A/m^2 and NSGA-II stopped with an internal error (exit 4).
+  expect_refused("jmax", paper_with("J_A_per_mm2_max = 6.5", "J_A_per_mm2_max = 1e308"), "J_A_per_mm2_max");
+  expect_refused("lmax", paper_with("l_m_mm_max = 900", "l_m_mm_max = 1e300"), "l_m_mm_max");
+}
