@@ -9,16 +9,23 @@
 #include <vca/common/error.hpp>
 #include <vca/common/units.hpp>
 
+#include <vca/mesh/problem.hpp>
+
 namespace vca::casefile {
 
 using namespace vca::design;
 
 namespace {
 
-Interval read_interval(TomlReader& t, const std::string& base, double lo, double hi, double scale) {
+/// [base_min, base_max] in the file's unit (x scale -> SI); base_max at most @p limit (file unit):
+/// the optimiser samples the interval, so it must be finite after scaling (issue 13:
+/// J_A_per_mm2_max = 1e308 overflowed to inf and was an internal error).
+Interval read_interval(TomlReader& t, const std::string& base, double lo, double hi, double scale, double limit) {
   Interval iv;
   iv.lo = t.get_nonnegative(base + "_min", lo) * scale;
-  iv.hi = t.get_positive(base + "_max", hi) * scale;
+  const double hi_given = t.get_positive(base + "_max", hi);
+  if (!(hi_given <= limit)) t.fail(base + "_max", fmt::format("{:g} is above the largest accepted, {:g}", hi_given, limit));
+  iv.hi = hi_given * scale;
   if (!(iv.hi > iv.lo))
     t.fail(base + "_max", fmt::format("must exceed {}_min ({} <= {})", base, iv.hi / scale, iv.lo / scale));
   return iv;
@@ -61,10 +68,13 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   }
 
   // Table 1.
-  s.bounds.B_g = read_interval(t, "B_g_T", 0.0, 2.0, 1.0);
-  s.bounds.J = read_interval(t, "J_A_per_mm2", 0.0, 6.5, common::units::A_per_mm2);
-  s.bounds.l_m = read_interval(t, "l_m_mm", 0.0, 900.0, common::units::mm);
-  s.bounds.l = read_interval(t, "l_mm", 0.0, 90.0, common::units::mm);
+  // Limits: 10 T (no iron circuit carries more), the coil's 1e5 A/mm^2 (mesh::max_current_density)
+  // and 10 m (the [cvca] length range).
+  s.bounds.B_g = read_interval(t, "B_g_T", 0.0, 2.0, 1.0, 10.0);
+  s.bounds.J = read_interval(t, "J_A_per_mm2", 0.0, 6.5, common::units::A_per_mm2,
+                             mesh::max_current_density / common::units::A_per_mm2);
+  s.bounds.l_m = read_interval(t, "l_m_mm", 0.0, 900.0, common::units::mm, 1e4);
+  s.bounds.l = read_interval(t, "l_mm", 0.0, 90.0, common::units::mm, 1e4);
 
   // Constraints g3-g6 and the coil data of section 2.1.
   s.spec.F = t.get_positive("F_N", 15.0);
@@ -119,6 +129,14 @@ design::DesignSettings detail::read_design(const toml::table& root, const std::s
   s.nsga.function_tolerance = t.get_nonnegative("function_tolerance", 1e-5);
   s.nsga.constraint_tolerance = t.get_nonnegative("constraint_tolerance", 1e-6);
   s.nsga.max_generations = read_count(t, "max_generations", 5000, 1);
+  // Bounded cost: the paper's 1000 x 5000 = 5e6 evaluations of the analytic model take about a
+  // minute; 1e5 individuals (memory) and 1e8 evaluations (about 20 minutes) are the limits.
+  if (s.nsga.population > 100000)
+    t.fail("population", fmt::format("{} individuals: give at most 100000", s.nsga.population));
+  if (static_cast<double>(s.nsga.population) * static_cast<double>(s.nsga.max_generations) > 1e8)
+    t.fail("max_generations", fmt::format("population {} x max_generations {} = {:.3g} evaluations, more than 1e8",
+                                          s.nsga.population, s.nsga.max_generations,
+                                          static_cast<double>(s.nsga.population) * static_cast<double>(s.nsga.max_generations)));
   s.nsga.stall_generations = read_count(t, "stall_generations", 100, 1);
   const long long seed = t.get_int("seed", 1);
   if (seed < 0) t.fail("seed", "must be >= 0");
