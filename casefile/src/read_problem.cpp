@@ -184,7 +184,10 @@ void read_boundary(TomlReader& top, BoundarySpec& b) {
   auto opt = top.sub_opt("boundary");
   if (!opt) return;
   TomlReader& r = *opt;
-  const std::string type = r.get_choice("type", {"dirichlet", "open", "uniform_field"}, "dirichlet");
+  // Default: open (docs/validation.md, "Outer boundary"), but a rectangle (box_mm) cannot carry
+  // the spherical shell, so a rectangular domain keeps A = 0.
+  const bool rectangle = r.has("box_mm") || (r.has("shape") && r.get_string("shape") == "rectangle");
+  const std::string type = r.get_choice("type", {"dirichlet", "open", "uniform_field"}, rectangle ? "dirichlet" : "open");
   b.kind = type == "dirichlet" ? BoundaryKind::Dirichlet
                                : (type == "open" ? BoundaryKind::Open : BoundaryKind::UniformField);
   const std::string shape = r.get_choice("shape", {"semicircle", "rectangle"}, r.has("box_mm") ? "rectangle" : "semicircle");
@@ -202,7 +205,7 @@ void read_boundary(TomlReader& top, BoundarySpec& b) {
   }
   if (b.shape == DomainShape::Rectangle && r.has("radius_mm")) r.fail("radius_mm", "radius_mm needs shape = \"semicircle\"");
   b.padding_factor = r.get_positive("padding_factor", b.padding_factor);
-  if (b.padding_factor <= 1) r.fail("padding_factor", "must exceed 1 (the domain must enclose the model)");
+  if (r.has("padding_factor") && b.padding_factor <= 1) r.fail("padding_factor", "must exceed 1 (the domain must enclose the model)");
   b.shell_ratio = r.get_positive("shell_ratio", b.shell_ratio);
   if (b.shell_ratio <= 1) r.fail("shell_ratio", "r_out / r_in must exceed 1");
   b.B0 = r.get_double("B0_T", 0.0);

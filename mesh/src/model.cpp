@@ -19,11 +19,12 @@ using common::units::mm;
 /// model's extent over the whole sweep, so that every position uses the same domain.
 void complete_boundary(BoundarySpec& b, const Box& model, const std::string& file) {
   const double zc = b.center_z.value_or(0.5 * (model.z0 + model.z1));
+  const double padding = b.padding_factor > 0 ? b.padding_factor : padding_factor_default(b.kind);
   const double far = std::max({std::hypot(model.r1, model.z0 - zc), std::hypot(model.r1, model.z1 - zc)});
   if (b.shape == DomainShape::Semicircle) {
     b.center_z = zc;
     const double needed = far;
-    if (b.radius == 0) b.radius = b.padding_factor * needed;
+    if (b.radius == 0) b.radius = padding * needed;
     if (b.radius < needed * (1 + 1e-9))
       throw common::InputError(file, "boundary.radius_mm", 0,
                        fmt::format("the domain (radius {} mm about z = {} mm) does not enclose the model "
@@ -31,7 +32,7 @@ void complete_boundary(BoundarySpec& b, const Box& model, const std::string& fil
                                    b.radius / mm, zc / mm, needed / mm));
   } else {
     if (!b.box) {
-      const double pad = (b.padding_factor - 1) * std::max(model.r1, model.z1 - model.z0);
+      const double pad = (padding - 1) * std::max(model.r1, model.z1 - model.z0);
       b.box = Box{0, model.r1 + pad, model.z0 - pad, model.z1 + pad};
     }
     const Box& d = *b.box;

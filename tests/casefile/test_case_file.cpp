@@ -20,9 +20,12 @@ TEST(CaseFile, GenericCaseConvertsToSI) {
   EXPECT_NEAR(c.model.base.coils[0].area, 3e-3 * 10e-3, 1e-18);
   // N I / A = 100 * 2 / 30 mm^2 = 6.667 A/mm^2.
   EXPECT_NEAR(c.model.base.coils[0].current_density(), 200.0 / 30e-6, 1e-6);
-  // Automatic semicircle enclosing the model with the default padding factor 3.
+  // Automatic semicircle about the model's middle (z = 10 mm) with the default boundary (open,
+  // since issue 14) and its padding factor 1.5: the shell's inner radius is 1.5 x the distance
+  // to the farthest corner (15, 0) / (15, 20) mm.
+  EXPECT_EQ(c.model.base.boundary.kind, mesh::BoundaryKind::Open);
   EXPECT_EQ(c.model.base.boundary.shape, mesh::DomainShape::Semicircle);
-  EXPECT_GT(c.model.base.boundary.radius, 2.9 * std::hypot(15e-3, 10e-3));
+  EXPECT_NEAR(c.model.base.boundary.radius, 1.5 * std::hypot(15e-3, 10e-3), 1e-15);
 }
 
 TEST(CaseFile, GrossCurrentDensityGivesCurrentPerTurn) {

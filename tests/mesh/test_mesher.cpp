@@ -62,8 +62,9 @@ TEST(Mesher, RegionsTileTheDomain) {
   const TriMesh m = generate_mesh(pb);
   double total = 0;
   for (std::size_t t = 0; t < m.num_triangles(); ++t) total += m.area(t);
-  // The domain is the half disc discretised by the mesher's polygon: n >= pi / 5 deg segments.
-  const double R = pb.boundary.radius;
+  // The domain is the half disc discretised by the mesher's polygon: n >= pi / 5 deg segments;
+  // with the open boundary (the default) the shell's outer radius.
+  const double R = pb.boundary.kind == BoundaryKind::Open ? pb.boundary.radius * pb.boundary.shell_ratio : pb.boundary.radius;
   double poly_area = 0;
   std::set<std::pair<double, double>> outer;
   for (const auto& e : m.boundary)

@@ -39,7 +39,10 @@ enum class BoundaryKind {
 enum class DomainShape { Semicircle, Rectangle };
 
 struct BoundarySpec {
-  BoundaryKind kind = BoundaryKind::Dirichlet;
+  /// Open by default: on the paper case an A = 0 semicircle of 3x the model's half-diagonal
+  /// leaves psi and L 0.2 % low at the stroke's end, the open shell is within 1e-5 of a 12x
+  /// Dirichlet domain at 4 % more unknowns (docs/validation.md, "Outer boundary").
+  BoundaryKind kind = BoundaryKind::Open;
   DomainShape shape = DomainShape::Semicircle;
   /// Semicircle: radius of the far boundary (Dirichlet/UniformField) or the inner radius of the
   /// shell (Open), centred on the axis at the middle of the model's z extent [m]. 0 = automatic.
@@ -48,10 +51,18 @@ struct BoundarySpec {
   std::optional<Box> box;
   /// Semicircle: centre on the axis [m]; unset = the middle of the model's z extent.
   std::optional<double> center_z;
-  double padding_factor = 3.0;  ///< automatic size = factor x the model's half-diagonal
+  /// Automatic size = factor x the model's half-diagonal; 0 = the default of the kind:
+  /// padding_factor_default(kind).
+  double padding_factor = 0;
   double shell_ratio = 1.5;     ///< Open: r_out / r_in
   double B0 = 0;                ///< UniformField: axial flux density [T]
 };
+
+/// Default padding factor of an automatic domain: 1.5 for the open boundary (the shell maps the
+/// exterior exactly, so it only has to enclose the model: 1.2 / 1.5 / 3 agree within 1e-5 on the
+/// paper case), 3 for A = 0 or A = B0 r / 2 on the far boundary (its truncation error falls with
+/// the distance: 0.2 % on psi and L at 3, 0.03 % at 6, docs/validation.md "Outer boundary").
+inline double padding_factor_default(BoundaryKind kind) { return kind == BoundaryKind::Open ? 1.5 : 3.0; }
 
 struct MeshControls {
   double size = 0;            ///< global target size in regions [m]; 0 = automatic
