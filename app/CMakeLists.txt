@@ -19,3 +19,7 @@ vca_set_warnings(vca_cli)
 add_executable(vca src/main.cpp)
 target_link_libraries(vca PRIVATE vca_cli)
 vca_set_warnings(vca)
+
+# Installed layout: bin/vca, lib/vca/libvca_render_gl.so (graphics/render/CMakeLists.txt), which
+# vca finds as ../lib/vca/ from its own directory.
+install(TARGETS vca RUNTIME DESTINATION bin)

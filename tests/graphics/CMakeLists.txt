@@ -16,7 +16,7 @@ vca_add_gtest(test_plot SOURCES test_chart.cpp DEPS vca::plot)
 find_package(Boost 1.74 REQUIRED)
 vca_add_gtest(test_render
   SOURCES test_render_tessellate.cpp test_render_colormap.cpp test_render_images.cpp
-          test_render_saturation.cpp test_render_demo_field.cpp test_render_series.cpp lsan_osmesa.cpp
+          test_render_saturation.cpp test_render_demo_field.cpp test_render_series.cpp test_render_lazy.cpp lsan_osmesa.cpp
           ${PROJECT_SOURCE_DIR}/bench/demo_field.cpp
   DEPS vca::render vca::mesh vca::common Boost::headers)
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/bench)

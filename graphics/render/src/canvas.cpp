@@ -1,163 +1,24 @@
 #include "canvas.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
-#include <utility>
-
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
 
 namespace vca::render::detail {
 
-Canvas::Canvas(GlContext& gl, int w, int h) : gl_(gl), w_(w), h_(h) {
-  gl.make_current(w, h);
-  glViewport(0, 0, w, h);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  // y down: pixel row j (top = 0) covers y in [j, j+1); GL's window row H-1-j.
-  glOrtho(0, w, h, 0, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_DITHER);
-  glEnable(GL_BLEND);
-  // Colour: source-over; alpha: stays 1 (opaque image).
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glGenTextures(1, &texture_);
-  glEnableClientState(GL_VERTEX_ARRAY);
-}
+Canvas::Canvas(GlContext& gl, int w, int h) : gl_(gl), w_(w), h_(h), gl_canvas_(gl.begin(w, h)) {}
 
-Canvas::~Canvas() {
-  glDisableClientState(GL_VERTEX_ARRAY);
-  if (texture_) glDeleteTextures(1, &texture_);
-}
+Canvas::~Canvas() = default;
 
-void Canvas::set_colormap(const std::array<Rgb8, 256>& lut) {
-  std::array<std::uint8_t, 256 * 3> data{};
-  for (std::size_t i = 0; i < 256; ++i) {
-    data[3 * i] = lut[i].r;
-    data[3 * i + 1] = lut[i].g;
-    data[3 * i + 2] = lut[i].b;
-  }
-  glBindTexture(GL_TEXTURE_1D, texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB8, 256, 0, GL_RGB, GL_UNSIGNED_BYTE, data.data());
-  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-}
-
-void Canvas::clip(double x0, double y0, double x1, double y1) {
-  glEnable(GL_SCISSOR_TEST);
-  const int ix0 = static_cast<int>(std::floor(x0)), ix1 = static_cast<int>(std::ceil(x1));
-  const int iy0 = static_cast<int>(std::floor(y0)), iy1 = static_cast<int>(std::ceil(y1));
-  glScissor(ix0, h_ - iy1, ix1 - ix0, iy1 - iy0);  // GL rows count from the bottom
-}
-
-void Canvas::no_clip() { glDisable(GL_SCISSOR_TEST); }
-
-void Canvas::mirror(bool on, double axis) {
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  if (on) {
-    glTranslated(2 * axis, 0, 0);
-    glScaled(-1, 1, 1);
-  }
-}
-
-namespace {
-// Draws are cut into batches of this many triangles with a glFlush() after each: llvmpipe then
-// bins and rasterises one batch while the next is submitted and recycles its scene memory,
-// instead of binning ~40 MB for a 200k-triangle frame (first touch of fresh memory is the main
-// cost of a cold render on small VMs, docs/performance.md).
-constexpr std::size_t kBatch = 8192;
-}  // namespace
-
-// Texture coordinate of colour-map value t: texel centres at (i + 0.5)/256 hold entry i, which
-// belongs to t_i = i/255 (see colormap.hpp). The texture matrix applies s = (0.5 + 255 t)/256.
 void Canvas::map_triangles(const std::vector<float>& xyt) {
   map_triangles(xyt.size() / 9, [&](std::size_t first, std::size_t n, float* out) {
     std::copy_n(xyt.data() + 9 * first, 9 * n, out);
   });
 }
 
-void Canvas::map_triangles(std::size_t n_tri, const std::function<void(std::size_t, std::size_t, float*)>& fill) {
-  if (n_tri == 0) return;
-  // GL_REPLACE on an RGB texture keeps the primary colour's alpha: make it opaque white.
-  glColor4ub(255, 255, 255, 255);
-  glEnable(GL_TEXTURE_1D);
-  glBindTexture(GL_TEXTURE_1D, texture_);
-  glMatrixMode(GL_TEXTURE);
-  glLoadIdentity();
-  glTranslated(0.5 / 256.0, 0, 0);
-  glScaled(255.0 / 256.0, 1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  batch_.resize(9 * std::min(kBatch, n_tri));
-  for (std::size_t first = 0; first < n_tri; first += kBatch) {
-    const std::size_t n = std::min(kBatch, n_tri - first);
-    fill(first, n, batch_.data());
-    glVertexPointer(2, GL_FLOAT, 3 * sizeof(float), batch_.data());
-    glTexCoordPointer(1, GL_FLOAT, 3 * sizeof(float), batch_.data() + 2);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * n));
-    if (first + n < n_tri) glFlush();
-  }
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisable(GL_TEXTURE_1D);
-}
-
 void Canvas::map_ramp(double x0, double y0, double x1, double y1, float t0, float t1) {
   const auto X0 = static_cast<float>(x0), X1 = static_cast<float>(x1), Y0 = static_cast<float>(y0),
              Y1 = static_cast<float>(y1);
   map_triangles({X0, Y1, t0, X1, Y1, t0, X1, Y0, t1, X0, Y1, t0, X1, Y0, t1, X0, Y0, t1});
-}
-
-void Canvas::triangles(const std::vector<float>& xy, Rgba c) {
-  if (xy.empty()) return;
-  glColor4ub(c.r, c.g, c.b, c.a);
-  const std::size_t n_tri = xy.size() / 6;
-  for (std::size_t first = 0; first < n_tri; first += kBatch) {
-    const std::size_t n = std::min(kBatch, n_tri - first);
-    glVertexPointer(2, GL_FLOAT, 0, xy.data() + 6 * first);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * n));
-    if (first + n < n_tri) glFlush();
-  }
-}
-
-void Canvas::hatched_triangles(const std::vector<float>& xy, Rgba c, int period, int width) {
-  if (xy.empty()) return;
-  // Bit (x, y) of the 32x32 window-aligned pattern is set on the diagonals (x + y) mod period
-  // < width. Rows are 4 bytes, most significant bit first (GL's default unpacking).
-  GLubyte pattern[128] = {};
-  for (int y = 0; y < 32; ++y)
-    for (int x = 0; x < 32; ++x)
-      if ((x + y) % period < width) pattern[y * 4 + x / 8] |= static_cast<GLubyte>(0x80 >> (x % 8));
-  glPolygonStipple(pattern);
-  glEnable(GL_POLYGON_STIPPLE);
-  triangles(xy, c);
-  glDisable(GL_POLYGON_STIPPLE);
-}
-
-void Canvas::lines(const std::vector<float>& xy, Rgba c, float width) {
-  if (xy.empty()) return;
-  glEnable(GL_LINE_SMOOTH);
-  glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
-  glLineWidth(width);
-  glColor4ub(c.r, c.g, c.b, c.a);
-  const std::size_t n_seg = xy.size() / 4;
-  for (std::size_t first = 0; first < n_seg; first += kBatch) {
-    const std::size_t n = std::min(kBatch, n_seg - first);
-    glVertexPointer(2, GL_FLOAT, 0, xy.data() + 4 * first);
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(2 * n));
-    if (first + n < n_seg) glFlush();
-  }
-  glDisable(GL_LINE_SMOOTH);
 }
 
 void Canvas::rect(double x0, double y0, double x1, double y1, Rgba c) {
@@ -176,7 +37,7 @@ void Canvas::rect_outline(double x0, double y0, double x1, double y1, Rgba c, fl
 }
 
 Image Canvas::read() {
-  glFinish();  // OSMesa copies the frame into the context's buffer (top row first)
+  gl_canvas_->finish();  // the back end copies the frame into the context's buffer (top row first)
   Image img;
   img.width = w_;
   img.height = h_;
