@@ -55,6 +55,14 @@ int main(int argc, char** argv) {
               "factorisation %.2f, triangular %.2f), stress %.2f ms, L_inc + L_app %.2f ms, saturation %.2f ms\n",
               its / n, 1e3 * T.solve / n, 1e3 * T.assembly / n, 1e3 * T.factorization / n, 1e3 * T.triangular / n,
               1e3 * T.stress / n, 1e3 * T.inductance / n, 1e3 * T.saturation / n);
+  if (last.error_estimate) {
+    // (T3.17) The mesh pair of [sweep] error_estimate (not in wall: timed on its own).
+    const postproc::SweepErrorEstimate& e = *last.error_estimate;
+    std::printf("error estimate: %.3f s (%.0f %% of the sweep's wall), %zu positions on %zu unknowns;", e.wall,
+                100 * e.wall / last.timings.wall, e.x.size(), e.dofs_fine);
+    for (const auto& q : e.quantities) std::printf(" %s %.2e", q.name.c_str(), q.max_rel);
+    std::printf("\n");
+  }
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);
   std::printf("peak resident memory: %.1f MB\n", static_cast<double>(ru.ru_maxrss) / 1024.0);

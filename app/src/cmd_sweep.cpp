@@ -75,6 +75,14 @@ void register_sweep(CLI::App& app, Action& action) {
       fmt::print("sweep: {} positions x {} currents, {} unknowns (P{}), K {:.4g}..{:.4g} N/A, {:.2f} s on {} threads{} -> {}\n",
                  r.x.size(), r.currents.size(), r.dofs, r.mesh->order, Kmin, Kmax, r.timings.wall, r.threads, frames,
                  o->out);
+      if (r.error_estimate) {
+        // (T3.17) sweep.json error_estimate, in one line.
+        std::string q;
+        for (const auto& e : r.error_estimate->quantities)
+          if (e.samples) q += fmt::format(" {} {:.1e}", e.name, e.max_rel);
+        fmt::print("sweep: estimated max relative discretisation error{} (mesh pair at {} positions, {} unknowns, {:.2f} s)\n",
+                   q, r.error_estimate->x.size(), r.error_estimate->dofs_fine, r.error_estimate->wall);
+      }
       return 0;
     };
   });

@@ -74,6 +74,8 @@ postproc::SweepOptions sweep_options(const Case& c) {
   postproc::SweepOptions o;
   o.x = c.sweep.x;
   o.currents = c.sweep.currents;
+  o.error_estimate = c.sweep.error_estimate;
+  o.error_positions = c.sweep.error_positions;
   o.solver = c.solver;
   o.post = c.post;
   return o;

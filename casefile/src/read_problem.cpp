@@ -181,11 +181,16 @@ void read_regions(TomlReader& top, Problem& pb, double max_seg) {
 }
 
 void read_boundary(TomlReader& top, BoundarySpec& b) {
+  // The case format's default boundary is the open one (the spherical shell, T2.15-T2.18):
+  // docs/validation.md, "Outer boundary". A rectangle (box_mm) cannot carry the shell, so a
+  // rectangular domain keeps A = 0. (mesh::BoundarySpec itself defaults to A = 0, the kind
+  // every hand-made mesh supports.)
   auto opt = top.sub_opt("boundary");
-  if (!opt) return;
+  if (!opt) {
+    b.kind = BoundaryKind::Open;
+    return;
+  }
   TomlReader& r = *opt;
-  // Default: open (docs/validation.md, "Outer boundary"), but a rectangle (box_mm) cannot carry
-  // the spherical shell, so a rectangular domain keeps A = 0.
   const bool rectangle = r.has("box_mm") || (r.has("shape") && r.get_string("shape") == "rectangle");
   const std::string type = r.get_choice("type", {"dirichlet", "open", "uniform_field"}, rectangle ? "dirichlet" : "open");
   b.kind = type == "dirichlet" ? BoundaryKind::Dirichlet
@@ -337,6 +342,10 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
       for (double j : sw->get_double_array("J_A_per_mm2"))
         sweep.currents.push_back(j * common::units::A_per_mm2 * c.cvca->coil_area() / c.cvca->N);
     }
+    sweep.error_estimate = sw->get_bool("error_estimate", sweep.error_estimate);
+    const long long np = sw->get_int("error_positions", static_cast<long long>(sweep.error_positions));
+    if (np < 1) sw->fail("error_positions", fmt::format("must be at least 1 (got {})", np));
+    sweep.error_positions = static_cast<std::size_t>(np);
     sw->accept("currents_A");
     sw->accept("J_A_per_mm2");
     sw->finish();

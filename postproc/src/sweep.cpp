@@ -331,6 +331,7 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
     T.saturation += w->t.saturation;
   }
   res.timings.wall = since(t_start);
+  if (options.error_estimate) res.error_estimate = estimate_sweep_error(c, options, res);
   return res;
 }
 

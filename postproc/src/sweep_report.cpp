@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace vca::postproc {
@@ -271,6 +272,31 @@ nlohmann::ordered_json sweep_json(const SweepResult& r) {
       failed.push_back({{"x_mm", row.x / mm}, {"I_A", row.I}, {"status", row.status}, {"reason", row.reason}});
   j["failed"] = failed;
   j["positions_failed"] = failed.size();
+  // (T3.17) Estimated discretisation error per quantity; null when [sweep] error_estimate = false.
+  if (r.error_estimate) {
+    const SweepErrorEstimate& e = *r.error_estimate;
+    std::vector<double> ex;
+    for (double x : e.x) ex.push_back(x / mm);
+    nlohmann::ordered_json q = nlohmann::ordered_json::object(), at = nlohmann::ordered_json::object();
+    const std::map<std::string, std::string> key = {{"F_lorentz", "F_lorentz_N"}, {"psi", "psi_Wb"},
+                                                    {"L_inc", "L_inc_mH"},      {"L_app", "L_app_mH"},
+                                                    {"K", "K_N_per_A"},         {"psi_magnet", "psi_magnet_Wb"}};
+    for (const auto& qe : e.quantities) {
+      const std::string& k = key.at(qe.name);
+      q[k] = qe.samples ? num(qe.max_rel) : nullptr;
+      at[k] = qe.samples ? num(qe.x / mm) : nullptr;
+    }
+    j["error_estimate"] = {{"method", e.method},
+                           {"max_rel_error", q},
+                           {"at_x_mm", at},
+                           {"positions_x_mm", ex},
+                           {"mesh_scale", e.mesh_scale},
+                           {"dofs", e.dofs},
+                           {"dofs_fine", e.dofs_fine},
+                           {"wall_s", e.wall}};
+  } else {
+    j["error_estimate"] = nullptr;
+  }
   return j;
 }
 }  // namespace

@@ -15,6 +15,27 @@ TEST(Cli, HelpListsSubcommands) {
   EXPECT_NE(r.output.find("run"), std::string::npos);
 }
 
+TEST(Cli, OpenGlIsLoadedOnlyByCommandsThatDrawImages) {
+  // issue 14: OSMesa (with LLVM, z3 and ICU) is a module loaded on the first frame. The dynamic
+  // loader's trace (LD_DEBUG=files) names every object it maps: --help and solve map none of
+  // the back end, render maps it.
+  const auto dir = vca::test::fresh_dir("cli_lazy_gl");
+  ::setenv("LD_DEBUG", "files", 1);
+  const auto help = vca::test::run_vca("--help");
+  const auto solve = vca::test::run_vca("solve " + vca::test::source("cases/examples/coaxial_coils.toml") + " -o " + (dir / "solve").string());
+  const auto render = vca::test::run_vca("render " + vca::test::source("cases/examples/coaxial_coils.toml") + " --size 640x480 -o " + (dir / "render").string());
+  ::unsetenv("LD_DEBUG");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_EQ(solve.code, 0) << solve.output;
+  EXPECT_EQ(render.code, 0) << render.output;
+  for (const char* lib : {"libOSMesa", "libLLVM", "libz3", "libvca_render_gl"}) {
+    EXPECT_EQ(help.output.find(lib), std::string::npos) << lib;
+    EXPECT_EQ(solve.output.find(lib), std::string::npos) << lib;
+  }
+  EXPECT_NE(render.output.find("libvca_render_gl"), std::string::npos);
+  EXPECT_NE(render.output.find("libOSMesa"), std::string::npos);
+}
+
 TEST(Cli, UnknownOptionIsInputError) {
   EXPECT_EQ(run_vca("mesh --frobnicate").code, 2);
   EXPECT_EQ(run_vca("").code, 2);

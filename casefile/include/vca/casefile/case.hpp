@@ -28,6 +28,8 @@ namespace vca::casefile {
 struct SweepSpec {
   std::vector<double> x;         ///< coil positions [m]
   std::vector<double> currents;  ///< currents per turn [A]; empty = the case's own current
+  bool error_estimate = true;    ///< sweep.json error_estimate (T3.17): a mesh pair at a few positions
+  std::size_t error_positions = 3;
 };
 
 /// [render]: image size, window, flux lines, colour-bar top, mirror image.

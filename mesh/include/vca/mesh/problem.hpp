@@ -39,10 +39,12 @@ enum class BoundaryKind {
 enum class DomainShape { Semicircle, Rectangle };
 
 struct BoundarySpec {
-  /// Open by default: on the paper case an A = 0 semicircle of 3x the model's half-diagonal
-  /// leaves psi and L 0.2 % low at the stroke's end, the open shell is within 1e-5 of a 12x
-  /// Dirichlet domain at 4 % more unknowns (docs/validation.md, "Outer boundary").
-  BoundaryKind kind = BoundaryKind::Open;
+  /// A default-constructed spec is A = 0, the one kind that every mesh supports (hand-made
+  /// structured meshes have no shell). The case format's default is Open (casefile
+  /// read_boundary, docs/case-format.md): on the paper case an A = 0 semicircle of 3x the model's
+  /// half-diagonal leaves psi and L 0.2 % low at the stroke's end, the open shell at 1.5x is
+  /// within 3.4e-5 of A = 0 at 12x at 4 % more unknowns (docs/validation.md, "Outer boundary").
+  BoundaryKind kind = BoundaryKind::Dirichlet;
   DomainShape shape = DomainShape::Semicircle;
   /// Semicircle: radius of the far boundary (Dirichlet/UniformField) or the inner radius of the
   /// shell (Open), centred on the axis at the middle of the model's z extent [m]. 0 = automatic.

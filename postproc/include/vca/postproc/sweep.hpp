@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,13 @@ struct SweepOptions {
   /// Test hook: rows (current-major index) whose solve is reported failed (status 1) without
   /// solving, to prove that a sweep survives a failed position.
   std::vector<std::size_t> fail_rows_for_testing;
+  /// Estimate the discretisation error of F, psi, L_inc, L_app, K (SweepResult::error_estimate,
+  /// T3.17): the sweep again at error_positions positions on the same geometry with every mesh
+  /// size x error_mesh_scale. Off by default in the library (verification screening does not
+  /// need it); `vca sweep` and `vca run` take it from [sweep] error_estimate (default true).
+  bool error_estimate = false;
+  std::size_t error_positions = 3;
+  double error_mesh_scale = 0.5;
 };
 
 /// One row of table.csv: one position at one current. SI (the CSV converts).
@@ -80,6 +88,25 @@ struct SweepTimings {
   double wall = 0;  ///< whole run_sweep
 };
 
+/// The estimated relative discretisation error of one quantity over a sweep (T3.17).
+struct QuantityErrorEstimate {
+  std::string name;       ///< F_lorentz, psi, L_inc, L_app, K, psi_magnet
+  double max_rel = 0;     ///< max over the sampled positions of |Q_h - Q_fine| / |Q_fine|
+  double x = 0, I = 0;    ///< where the maximum is [m], [A]
+  std::size_t samples = 0;  ///< positions x currents that entered (both solves succeeded, Q_fine != 0)
+};
+
+/// The sweep's error estimate by a mesh pair (T3.17).
+struct SweepErrorEstimate {
+  std::string method;
+  double mesh_scale = 0.5;        ///< every mesh size of the fine mesh, relative to the sweep's
+  std::vector<double> x;          ///< the sampled positions [m]
+  std::size_t dofs = 0, dofs_fine = 0;
+  std::vector<QuantityErrorEstimate> quantities;
+  std::vector<SweepRow> fine_rows;  ///< the fine mesh's rows (current-major over x)
+  double wall = 0;                ///< [s]
+};
+
 struct SweepResult {
   std::string case_name, case_file;
   std::string coil_name;
@@ -98,6 +125,7 @@ struct SweepResult {
   std::vector<Eigen::VectorXd> A;  ///< per row if keep_solutions
   std::vector<std::vector<double>> iron_element_B;  ///< per row if keep_solutions (saturation map)
   Eigen::VectorXd A_magnet;        ///< the solution with the coil's current zero
+  std::optional<SweepErrorEstimate> error_estimate;  ///< if SweepOptions::error_estimate
 
   std::size_t failed() const {
     std::size_t n = 0;
@@ -114,6 +142,12 @@ struct SweepResult {
 /// zero cannot be solved (nothing usable then). A position that fails is marked in its row
 /// (SweepRow::status, reason) and the sweep goes on; SweepResult::failed() counts them.
 SweepResult run_sweep(const mesh::Model& model, const SweepOptions& options);
+
+/// (T3.17) The discretisation error of @p sweep (run_sweep of @p model with @p options) from a
+/// second sweep at options.error_positions of its positions (first, last and evenly between) on
+/// the same geometry with every mesh size x options.error_mesh_scale. run_sweep calls it when
+/// options.error_estimate is set.
+SweepErrorEstimate estimate_sweep_error(const mesh::Model& model, const SweepOptions& options, const SweepResult& sweep);
 
 /// table.csv of every row (columns with units: x_mm, I_A, F_lorentz_N, ...; docs/case-format.md).
 common::CsvTable sweep_table(const SweepResult& r);
