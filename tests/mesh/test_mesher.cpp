@@ -65,20 +65,24 @@ TEST(Mesher, RegionsTileTheDomain) {
   // The domain is the half disc discretised by the mesher's polygon: n >= pi / 5 deg segments;
   // with the open boundary (the default) the shell's outer radius.
   const double R = pb.boundary.kind == BoundaryKind::Open ? pb.boundary.radius * pb.boundary.shell_ratio : pb.boundary.radius;
+  // The polygon is star-shaped about its centre (0, zc) on the axis: its area is the sum over
+  // the outer edges of the triangles (centre, a, b). CGAL may split an outer chord (it did with
+  // the open boundary's finer far field): the pieces then lie on the chord, inside the circle
+  // by at most R (1 - cos(5 deg / 2)), and the sum still holds.
+  const double zc = *pb.boundary.center_z;
+  const Point centre(0.0, zc);
   double poly_area = 0;
-  std::set<std::pair<double, double>> outer;
   for (const auto& e : m.boundary)
     if (e.tag == BoundaryTag::Outer) {
-      const Point& a = m.nodes[e.v[0]];
-      const Point& b = m.nodes[e.v[1]];
-      const double zc = *pb.boundary.center_z;
-      // Every outer vertex lies on the circle; the half disc minus the chord segments.
-      EXPECT_NEAR(std::hypot(a.x(), a.y() - zc), R, 1e-9 * R);
-      const double chord = (b - a).norm();
-      const double theta = 2 * std::asin(chord / (2 * R));
-      poly_area += 0.5 * R * R * (theta - std::sin(theta));
+      const Point a = m.nodes[e.v[0]] - centre;
+      const Point b = m.nodes[e.v[1]] - centre;
+      EXPECT_LE(a.norm(), R * (1 + 1e-9));
+      EXPECT_GE(a.norm(), R * std::cos(2.5 * std::numbers::pi / 180) * (1 - 1e-9));
+      poly_area += 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
     }
-  EXPECT_NEAR(total, 0.5 * std::numbers::pi * R * R - poly_area, 1e-9 * R * R);
+  EXPECT_NEAR(total, poly_area, 1e-9 * R * R);
+  EXPECT_LT(poly_area, 0.5 * std::numbers::pi * R * R);
+  EXPECT_GT(poly_area, 0.5 * std::numbers::pi * R * R * (1 - 2e-3));  // 5 deg chords: 1 - sin(t)/t = 1.3e-3
 }
 
 TEST(Mesher, BoundaryTags) {
