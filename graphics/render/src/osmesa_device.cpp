@@ -116,13 +116,7 @@ class OsMesaCanvas final : public GlCanvas {
   void triangles(const std::vector<float>& xy, Rgba c) override {
     if (xy.empty()) return;
     glColor4ub(c.r, c.g, c.b, c.a);
-    const std::size_t n_tri = xy.size() / 6;
-    for (std::size_t first = 0; first < n_tri; first += kBatch) {
-      const std::size_t n = std::min(kBatch, n_tri - first);
-      glVertexPointer(2, GL_FLOAT, 0, xy.data() + 6 * first);
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * n));
-      if (first + n < n_tri) glFlush();
-    }
+    draw_batched(GL_TRIANGLES, xy, 3);
   }
 
   void hatched_triangles(const std::vector<float>& xy, Rgba c, int period, int width) override {
@@ -145,19 +139,24 @@ class OsMesaCanvas final : public GlCanvas {
     glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
     glLineWidth(width);
     glColor4ub(c.r, c.g, c.b, c.a);
-    const std::size_t n_seg = xy.size() / 4;
-    for (std::size_t first = 0; first < n_seg; first += kBatch) {
-      const std::size_t n = std::min(kBatch, n_seg - first);
-      glVertexPointer(2, GL_FLOAT, 0, xy.data() + 4 * first);
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(2 * n));
-      if (first + n < n_seg) glFlush();
-    }
+    draw_batched(GL_LINES, xy, 2);
     glDisable(GL_LINE_SMOOTH);
   }
 
   void finish() override { glFinish(); }  // OSMesa copies the frame into the bound buffer
 
  private:
+  // Flat x, y vertices of primitives of `verts` vertices each, drawn kBatch primitives at a time
+  // with a flush between batches (as the textured triangles above).
+  static void draw_batched(GLenum mode, const std::vector<float>& xy, std::size_t verts) {
+    const std::size_t floats = 2 * verts, n_prim = xy.size() / floats;
+    for (std::size_t first = 0; first < n_prim; first += kBatch) {
+      const std::size_t n = std::min(kBatch, n_prim - first);
+      glVertexPointer(2, GL_FLOAT, 0, xy.data() + floats * first);
+      glDrawArrays(mode, 0, static_cast<GLsizei>(verts * n));
+      if (first + n < n_prim) glFlush();
+    }
+  }
   int h_;
   unsigned texture_ = 0;
   std::vector<float> batch_;
