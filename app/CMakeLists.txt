@@ -4,7 +4,7 @@
 find_package(CLI11 REQUIRED)
 add_library(vca_cli STATIC
   src/cmd_run.cpp src/cmd_mesh.cpp src/mesh_report.cpp
-  src/cmd_solve.cpp src/solve_report.cpp
+  src/cmd_solve.cpp src/solve_report.cpp src/cmd_probe.cpp
   src/cmd_optimize.cpp
   src/cmd_simulate.cpp src/cmd_identify.cpp
   src/cmd_render.cpp src/render_stage.cpp

@@ -17,6 +17,7 @@ using Action = std::function<int()>;
 void register_mesh(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
 void register_solve(CLI::App& app, Action& action);
+void register_probe(CLI::App& app, Action& action);     // cmd_probe.cpp (issue 19)
 void register_optimize(CLI::App& app, Action& action);
 void register_simulate(CLI::App& app, Action& action);  // cmd_simulate.cpp (issue 7)
 void register_identify(CLI::App& app, Action& action);  // cmd_identify.cpp (issue 7)

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   vca::app::register_run(app, action);
   vca::app::register_mesh(app, action);
   vca::app::register_solve(app, action);
+  vca::app::register_probe(app, action);
   vca::app::register_sweep(app, action);
   vca::app::register_verify(app, action);
   vca::app::register_optimize(app, action);

@@ -9,6 +9,8 @@
 #include <vca/mesh/vtu.hpp>
 #include <vca/solver/blas_info.hpp>
 #include <vca/solver/coil_quadrature.hpp>
+#include <vca/postproc/nodal_field.hpp>
+#include <vca/postproc/probe.hpp>
 #include <vca/solver/field.hpp>
 
 namespace vca::app {
@@ -168,7 +170,46 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
   return j;
 }
 
-// solution.vtu: point field A; cell fields B (element average, (B_r, B_z, 0)), |B|, mu_r, and
+nlohmann::ordered_json write_probes(common::OutputDir& out, const std::string& prefix, const postproc::ProbeSet& set,
+                                   const SolveRun& run, const std::string& title) {
+  const postproc::Prober prober(run.mesh, run.solver->laws());
+  const postproc::ProbeResults res = postproc::evaluate_probes(prober, run.solution.A, set);
+  const std::vector<std::string> files = postproc::write_probe_outputs(out, prefix, set, res, title);
+  std::size_t n = res.points.size(), ok = 0;
+  for (const auto& s : res.points) ok += s.status == "ok";
+  for (const auto& l : res.lines) {
+    n += l.size();
+    for (const auto& s : l) ok += s.status == "ok";
+  }
+  nlohmann::ordered_json j;
+  j["points"] = set.points.size();
+  j["lines"] = set.lines.size();
+  j["samples"] = n;
+  j["samples_outside"] = n - ok;
+  nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < set.points.size(); ++k) {
+    const auto& s = res.points[k];
+    pts.push_back({{"name", set.points[k].name},
+                   {"r_mm", s.x[0] / common::units::mm},
+                   {"z_mm", s.x[1] / common::units::mm},
+                   {"region", s.region},
+                   {"status", s.status},
+                   {"B_r_T", num(s.B[0])},
+                   {"B_z_T", num(s.B[1])},
+                   {"B_T", num(s.B.norm())}});
+  }
+  j["values"] = pts;
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.substr(prefix.size()));
+  j["files"] = names;
+  j["definition"] = "B, H and A_phi from the element containing each point (not a cell average); beyond the open "
+                    "boundary's inner radius the physical field mapped back from the shell (docs/theory.md T3.18)";
+  return j;
+}
+
+// solution.vtu: point fields A and the recovered nodal B (T3.14: B_nodal_T = (B_r, B_z, 0),
+// B_nodal_abs_T; smooth, what ParaView interpolates); cell fields B (element average,
+// (B_r, B_z, 0)), |B|, mu_r, and
 // coil_fraction: the fraction of each cell's area inside the coil's cross-section (1 in a
 // conforming coil region; in a band mesh the coil is a window in the band region "coil_band",
 // whose cells the region tag marks as a whole: coil_fraction shows where the coil sits at x).
@@ -176,6 +217,12 @@ void write_solve_outputs(common::OutputDir& out, const std::string& prefix, cons
   const solver::Solution& s = run.solution;
   const mesh::TriMesh& m = run.mesh;
   mesh::VtuField A{"A_Wb_per_m", 1, std::vector<double>(s.A.data(), s.A.data() + s.A.size())};
+  mesh::VtuField Bn{"B_nodal_T", 3, {}}, Bn_abs{"B_nodal_abs_T", 1, {}};
+  {
+    const postproc::NodalB nb = postproc::recover_nodal_B(m, s.A);
+    for (std::size_t i = 0; i < nb.B.size(); ++i) Bn.values.insert(Bn.values.end(), {nb.B[i][0], nb.B[i][1], 0.0});
+    Bn_abs.values = nb.B_abs;
+  }
   mesh::VtuField B{"B_T", 3, {}}, Babs{"B_abs_T", 1, {}}, mu{"mu_r", 1, s.mu_r_element};
   const auto Bavg = solver::element_average_B(m, s.A);
   for (const auto& b : Bavg) {
@@ -202,8 +249,10 @@ void write_solve_outputs(common::OutputDir& out, const std::string& prefix, cons
         coil.values[t] += 1.0;
       }
     }
-  out.write(prefix + "solution.vtu", [&](std::ostream& os) { mesh::write_vtu(os, m, {A}, {B, Babs, mu, coil}); });
-  out.write_text(prefix + "solve.json", solve_report(c, run).dump(2) + "\n");
+  out.write(prefix + "solution.vtu", [&](std::ostream& os) { mesh::write_vtu(os, m, {A, Bn, Bn_abs}, {B, Babs, mu, coil}); });
+  nlohmann::ordered_json report = solve_report(c, run);
+  if (!c.probes.empty()) report["probes"] = write_probes(out, prefix, c.probes, run, c.name());
+  out.write_text(prefix + "solve.json", report.dump(2) + "\n");
 }
 
 }  // namespace vca::app

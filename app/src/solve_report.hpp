@@ -11,6 +11,7 @@
 #include <vca/common/output_dir.hpp>
 #include <vca/casefile/case.hpp>
 #include <vca/mesh/mesher.hpp>
+#include <vca/postproc/probe.hpp>
 #include <vca/postproc/solve_at.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
@@ -45,7 +46,14 @@ std::string saturation_verdict_text(const postproc::SaturationReport& s);
 /// evaluation and the saturation verdict).
 nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run);
 
-/// Write `<prefix>solution.vtu` and `<prefix>solve.json` into @p out (prefix e.g. "solve/").
+/// Evaluate @p set on the solution of @p run and write `<prefix>probes.csv` and
+/// `<prefix>line_<name>.csv/.png` (postproc::write_probe_outputs); returns the JSON summary
+/// (solve.json's and probe.json's `probes`).
+nlohmann::ordered_json write_probes(common::OutputDir& out, const std::string& prefix, const postproc::ProbeSet& set,
+                                   const SolveRun& run, const std::string& title);
+
+/// Write `<prefix>solution.vtu` and `<prefix>solve.json` into @p out (prefix e.g. "solve/"), and
+/// the case's probes (write_probes; solve.json then has `probes`).
 void write_solve_outputs(common::OutputDir& out, const std::string& prefix, const casefile::Case& c, const SolveRun& run);
 
 }  // namespace vca::app

@@ -18,6 +18,7 @@
 #include <vca/dynamics/params.hpp>
 #include <vca/mesh/model.hpp>
 #include <vca/postproc/postproc_options.hpp>
+#include <vca/postproc/probe.hpp>
 #include <vca/postproc/sweep.hpp>
 #include <vca/postproc/sweep_plots.hpp>
 #include <vca/render/plot.hpp>
@@ -54,6 +55,7 @@ struct Case {
   solver::SolverOptions solver;          ///< [solver]
   postproc::PostprocOptions post;        ///< [postproc]
   RenderSettings render;                 ///< [render]
+  postproc::ProbeSet probes;             ///< [[probe]], [[line]]
   std::optional<design::DesignSettings> design;      ///< [design], if the case has one
   std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
 

@@ -20,6 +20,13 @@ struct ShellMap {
   Eigen::Matrix2d tensor(double r, double z) const;
   /// Physical point (r', z') of the computational point (r, z) in the shell [m].
   Eigen::Vector2d map(double r, double z) const;
+  /// Computational point (r, z) in the shell of the physical point (r', z'), rho' > R_in [m]:
+  /// x - c0 = s(rho') e, s = R_out - c / rho' (the inverse of T2.15).
+  Eigen::Vector2d inverse(double r_phys, double z_phys) const;
+  /// Physical flux density at map(r, z) from the computational B at (r, z) in the shell [T] (T2.29):
+  /// u = r A is invariant, so grad' u = J^T grad u with J = d x / d x' = s' e e^T + (s / rho')
+  /// (I - e e^T), s' = c / rho'^2; then B' = (-du/dz', du/dr') / r' and grad u = r (B_z, -B_r).
+  Eigen::Vector2d physical_B(double r, double z, const Eigen::Vector2d& B) const;
 };
 
 }  // namespace vca::solver
