@@ -9,6 +9,7 @@
 #include <vca/mesh/vtu.hpp>
 #include <vca/solver/blas_info.hpp>
 #include <vca/solver/coil_quadrature.hpp>
+#include <vca/postproc/body_force.hpp>
 #include <vca/postproc/nodal_field.hpp>
 #include <vca/postproc/probe.hpp>
 #include <vca/solver/field.hpp>
@@ -170,6 +171,35 @@ nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run
   return j;
 }
 
+nlohmann::ordered_json body_forces_json(const casefile::Case& c, const SolveRun& run) {
+  postproc::BodyForceOptions o;
+  o.band = c.post.stress_band;
+  o.solver = c.solver;
+  nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < c.bodies.size(); ++k) {
+    const postproc::BodySpec& b = c.bodies[k];
+    // The zero-current field of the solve (driven coil off) for the subtraction (T3.19).
+    postproc::ZeroCurrentReference zero;
+    if (run.at.setup.has_coil && run.at.zero.solution.A.size() == run.solution.A.size())
+      zero = {&run.at.zero.solution, run.at.setup.coil};
+    const postproc::BodyForce f = postproc::body_force(*run.solver, run.solution, b, o, zero);
+    nlohmann::ordered_json j;
+    j["name"] = b.name;
+    j["regions"] = b.parts;
+    j["F_stress_N"] = num(f.F_stress);
+    j["F_virtual_N"] = num(f.F_virtual);
+    j["F_stress_raw_N"] = num(f.F_stress_raw);
+    j["zero_current_subtracted"] = f.subtracted;
+    j["delta_mm"] = f.delta / common::units::mm;
+    j["elements"] = f.elements;
+    j["band_elements"] = f.band_elements;
+    j["valid"] = f.valid;
+    if (!f.reason.empty()) j["reason"] = f.reason;
+    arr.push_back(j);
+  }
+  return arr;
+}
+
 nlohmann::ordered_json write_probes(common::OutputDir& out, const std::string& prefix, const postproc::ProbeSet& set,
                                    const SolveRun& run, const std::string& title) {
   const postproc::Prober prober(run.mesh, run.solver->laws());
@@ -251,6 +281,7 @@ void write_solve_outputs(common::OutputDir& out, const std::string& prefix, cons
     }
   out.write(prefix + "solution.vtu", [&](std::ostream& os) { mesh::write_vtu(os, m, {A, Bn, Bn_abs}, {B, Babs, mu, coil}); });
   nlohmann::ordered_json report = solve_report(c, run);
+  if (!c.bodies.empty()) report["bodies"] = body_forces_json(c, run);
   if (!c.probes.empty()) report["probes"] = write_probes(out, prefix, c.probes, run, c.name());
   out.write_text(prefix + "solve.json", report.dump(2) + "\n");
 }

@@ -46,6 +46,10 @@ std::string saturation_verdict_text(const postproc::SaturationReport& s);
 /// evaluation and the saturation verdict).
 nlohmann::ordered_json solve_report(const casefile::Case& c, const SolveRun& run);
 
+/// The force on each [[body]] of @p c (postproc::body_force: weighted stress tensor and virtual
+/// work): solve.json's `bodies`.
+nlohmann::ordered_json body_forces_json(const casefile::Case& c, const SolveRun& run);
+
 /// Evaluate @p set on the solution of @p run and write `<prefix>probes.csv` and
 /// `<prefix>line_<name>.csv/.png` (postproc::write_probe_outputs); returns the JSON summary
 /// (solve.json's and probe.json's `probes`).

@@ -29,6 +29,7 @@ Case load_case(const std::filesystem::path& file) {
   TomlReader top(fname, root);
   c.model = detail::read_model(top, file, c.sweep, c.mesh_spec);
   c.probes = detail::read_probes(top);
+  c.bodies = detail::read_bodies(top, c.model.base);
   c.solver = detail::read_solver(root, fname);
   c.post = detail::read_postproc(root, fname);
   c.render = detail::read_render(root, fname);

@@ -21,6 +21,8 @@ mesh::MaterialSpec read_material(TomlReader& r, const std::string& name, const s
                                  bool builtin);
 /// [cvca] or [[region]]/[[coil]]/[[magnet]], [materials], [mesh], [boundary], [sweep], [case].
 mesh::Model read_model(TomlReader& top, const std::filesystem::path& file, SweepSpec& sweep, MeshSpec& as_read);
+/// [[body]] (none: empty); names checked against the regions and coils of @p pb.
+std::vector<postproc::BodySpec> read_bodies(TomlReader& top, const mesh::Problem& pb);
 /// [[probe]] and [[line]] (none: an empty set).
 postproc::ProbeSet read_probes(TomlReader& top);
 solver::SolverOptions read_solver(const toml::table& root, const std::string& file);

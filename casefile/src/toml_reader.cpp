@@ -203,6 +203,22 @@ double TomlReader::get_nonnegative(const std::string& key, double fallback) {
   return has(key) ? get_nonnegative(key) : fallback;
 }
 
+std::vector<std::string> TomlReader::get_string_array(const std::string& key) {
+  const toml::node& n = require(key);
+  const toml::array* a = n.as_array();
+  if (a == nullptr) fail(key, fmt::format("expected an array of strings, got {}", type_name(n)));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    const auto* sv = e.as_string();
+    if (sv == nullptr)
+      throw common::InputError(file_, fmt::format("{}[{}]", key_path(key), i), static_cast<int>(e.source().begin.line),
+                               fmt::format("expected a string, got {}", type_name(e)));
+    out.push_back(sv->get());
+  }
+  return out;
+}
+
 std::vector<double> TomlReader::get_double_array(const std::string& key) {
   const toml::node& n = require(key);
   const toml::array* a = n.as_array();

@@ -50,6 +50,7 @@ class TomlReader {
 
   // Arrays.
   std::vector<double> get_double_array(const std::string& key);
+  std::vector<std::string> get_string_array(const std::string& key);
   std::vector<std::vector<double>> get_double_matrix(const std::string& key);  ///< [[a,b],...]
 
   /// A sub-table; it becomes a reader of its own (call its finish()).

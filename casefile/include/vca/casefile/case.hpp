@@ -17,6 +17,7 @@
 #include <vca/design/verify.hpp>
 #include <vca/dynamics/params.hpp>
 #include <vca/mesh/model.hpp>
+#include <vca/postproc/body_force.hpp>
 #include <vca/postproc/postproc_options.hpp>
 #include <vca/postproc/probe.hpp>
 #include <vca/postproc/sweep.hpp>
@@ -56,6 +57,7 @@ struct Case {
   postproc::PostprocOptions post;        ///< [postproc]
   RenderSettings render;                 ///< [render]
   postproc::ProbeSet probes;             ///< [[probe]], [[line]]
+  std::vector<postproc::BodySpec> bodies;  ///< [[body]]: force on these (solve.json `bodies`)
   std::optional<design::DesignSettings> design;      ///< [design], if the case has one
   std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
 
