@@ -348,6 +348,22 @@ mesh::Model detail::read_model(TomlReader& top, const std::filesystem::path& fil
       for (double j : sw->get_double_array("J_A_per_mm2"))
         sweep.currents.push_back(j * common::units::A_per_mm2 * c.cvca->coil_area() / c.cvca->N);
     }
+    if (sw->has("moving")) {
+      // (issue 19) Regions and coils that move with x: the same as `moves = true` on each.
+      if (c.cvca) sw->fail("moving", "a [cvca] case moves its coil; `moving` is for [[region]] cases");
+      for (const std::string& name : sw->get_string_array("moving")) {
+        bool found = false;
+        for (auto& reg : pb.regions)
+          if (reg.name == name) reg.moves = found = true;
+        for (auto& cl : pb.coils)
+          if (cl.name == name) {
+            if (!cl.window && !found)
+              sw->fail("moving", fmt::format("coil '{}' has no window_mm: move its region instead", name));
+            cl.moves = found = true;
+          }
+        if (!found) sw->fail("moving", fmt::format("no region or coil named '{}'", name));
+      }
+    }
     sweep.error_estimate = sw->get_bool("error_estimate", sweep.error_estimate);
     const long long np = sw->get_int("error_positions", static_cast<long long>(sweep.error_positions));
     if (np < 1) sw->fail("error_positions", fmt::format("must be at least 1 (got {})", np));

@@ -163,11 +163,9 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
                                              (res.x[i] - res.x[i - 1]) / common::units::mm, dx_min / common::units::mm,
                                              min_relative_spacing));
   }
+  // Regions that move change the geometry: a mesh per position (T3.20).
   for (const auto& r : c.base.regions)
-    if (r.moves)
-      throw common::InputError(file, fmt::format("region '{}'", r.name), 0,
-                       "vca sweep needs one fixed mesh: regions may not move (give the driven coil a window_mm "
-                       "inside a band region and set moves = true on the coil)");
+    if (r.moves) return run_moving_sweep(c, options);
 
   const PositionSetup setup = position_setup(c, po);
   if (!setup.has_coil) driven_coil(c, po);  // throws: nothing to sweep

@@ -66,7 +66,32 @@ plot::Color method_colour(const SweepResult& r, std::size_t k, std::size_t metho
   return r.currents.size() > 1 ? colour(k) : colour(method);
 }
 
+/// A sweep that moves regions (T3.20): the force on the moving body by the stress tensor and by
+/// virtual work, its detent force, and minus the coil's Lorentz force (the reaction; equal to the
+/// body's force when nothing else is magnetic).
+plot::Panel moving_force_panel(const SweepResult& r, const SweepPlotOptions& o) {
+  std::string names;
+  for (const auto& n : r.moving) names += (names.empty() ? "" : ", ") + n;
+  plot::Panel p{fmt::format("Force F_z on the moving body ({})", names), "position x [mm]", "F_z [N]", {}};
+  const auto x = x_mm(r);
+  for (std::size_t k = 0; k < r.currents.size(); ++k) {
+    const std::string I = current_label(r, k);
+    p.series.push_back({"stress tensor (T3.19)" + I, x, column(r, k, [](const SweepRow& w) { return w.F_body; }),
+                        method_colour(r, k, 0), 2.5, plot::Style::Line});
+    p.series.push_back({"virtual work (T3.19)" + I, x, column(r, k, [](const SweepRow& w) { return w.F_body_virtual; }),
+                        method_colour(r, k, 1), 3.0, plot::Style::Cross});
+    p.series.push_back({"minus Lorentz on the coil" + I, x, column(r, k, [](const SweepRow& w) { return -w.F_lorentz; }),
+                        method_colour(r, k, 2), 2.0, plot::Style::Dashed});
+  }
+  p.series.push_back({"detent (coil current zero)", x, column(r, 0, [](const SweepRow& w) { return w.F_detent; }), grey,
+                      1.5, plot::Style::Dashed});
+  if (o.F_required) p.series.push_back(level(r, fmt::format("requirement {:g} N", *o.F_required), *o.F_required, red));
+  p.legend = plot::LegendPlace::TopRight;
+  return p;
+}
+
 plot::Panel force_panel(const SweepResult& r, const SweepPlotOptions& o) {
+  if (!r.moving.empty()) return moving_force_panel(r, o);
   const std::string coil = r.coil_name.empty() ? "the coil" : r.coil_name;
   plot::Panel p{fmt::format("Force F_z on {} three ways", coil), "coil position x [mm]", "F_z [N]", {}};
   const auto x = x_mm(r);

@@ -73,19 +73,34 @@ struct Range {
   }
 };
 
+// A sweep that moves regions (T3.20) adds the moving body's force columns.
+const std::vector<std::string> moving_columns = {"F_body_N", "F_body_virtual_N", "F_detent_N"};
+
+std::vector<std::string> table_columns(const SweepResult& r) {
+  std::vector<std::string> c = columns;
+  if (!r.moving.empty()) c.insert(c.end(), moving_columns.begin(), moving_columns.end());
+  return c;
+}
+
+std::vector<double> table_row(const SweepResult& r, const SweepRow& row) {
+  std::vector<double> v = row_values(row);
+  if (!r.moving.empty()) v.insert(v.end(), {row.F_body, row.F_body_virtual, row.F_detent});
+  return v;
+}
+
 }  // namespace
 
 common::CsvTable sweep_table(const SweepResult& r) {
   common::CsvTable t;
-  t.columns = columns;
-  for (const auto& row : r.rows) t.rows.push_back(row_values(row));
+  t.columns = table_columns(r);
+  for (const auto& row : r.rows) t.rows.push_back(table_row(r, row));
   return t;
 }
 
 common::CsvTable sweep_table(const SweepResult& r, std::size_t k) {
   common::CsvTable t;
-  t.columns = columns;
-  for (std::size_t i = 0; i < r.x.size(); ++i) t.rows.push_back(row_values(r.row(k, i)));
+  t.columns = table_columns(r);
+  for (std::size_t i = 0; i < r.x.size(); ++i) t.rows.push_back(table_row(r, r.row(k, i)));
   return t;
 }
 
@@ -108,7 +123,27 @@ nlohmann::ordered_json sweep_json(const SweepResult& r) {
                {"vertices", m.num_vertices},
                {"element_order", m.order},
                {"dofs", r.dofs},
-               {"meshed_once", true}};
+               {"meshed_once", r.moving.empty()}};
+  if (!r.moving.empty()) {
+    // (T3.20) The moving body's force per position (first current) and how it was computed.
+    nlohmann::ordered_json mv;
+    mv["regions"] = r.moving;
+    nlohmann::ordered_json fb = nlohmann::ordered_json::array(), fv = nlohmann::ordered_json::array(),
+                           fd = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < r.x.size(); ++i) {
+      fb.push_back(num(r.row(0, i).F_body));
+      fv.push_back(num(r.row(0, i).F_body_virtual));
+      fd.push_back(num(r.row(0, i).F_detent));
+    }
+    mv["F_body_N"] = fb;
+    mv["F_body_virtual_N"] = fv;
+    mv["F_detent_N"] = fd;
+    mv["method"] = "each position meshed at x (the moving regions shifted); F_body by the weighted stress tensor on a "
+                   "band around the moving body, F_body_virtual by virtual work of a deformed mesh, F_detent with the "
+                   "coil current zero; K = (F_body - F_detent) / I; F_virtual_N = F_body_virtual_N (docs/theory.md "
+                   "T3.19, T3.20)";
+    j["moving"] = mv;
+  }
   const auto& o = r.solver_options;
   j["solver"] = {{"residual_tol", o.newton.rtol_residual},
                  {"update_tol", o.newton.rtol_update},

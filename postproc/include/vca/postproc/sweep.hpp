@@ -13,6 +13,7 @@
 // and symbolic factorisation, and warm starts chain within fixed blocks of positions.
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,6 +75,12 @@ struct SweepRow {
   double kB_exact = 0;           ///< d psi_magnet / dx exactly (Leibniz, T3.8) [V s/m]
   double coenergy = 0;           ///< W' [J] (T2.26)
   double energy = 0;             ///< W [J]
+  /// A sweep that moves regions (SweepResult::moving, T3.20): the force on the moving body by the
+  /// weighted stress tensor and by virtual work (T3.19), and its detent force (coil current zero)
+  /// [N]. NaN in a moving-coil sweep.
+  double F_body = std::numeric_limits<double>::quiet_NaN();
+  double F_body_virtual = std::numeric_limits<double>::quiet_NaN();
+  double F_detent = std::numeric_limits<double>::quiet_NaN();
   int newton_iterations = 0;
   /// 0 = solved; 1 = Newton did not converge; 2 = the solver failed otherwise (a Jacobian that is
   /// not positive definite, a non-finite load). A failed row keeps x and I, every value is NaN,
@@ -130,6 +137,9 @@ struct SweepResult {
   std::vector<std::vector<double>> iron_element_B;  ///< per row if keep_solutions (saturation map)
   Eigen::VectorXd A_magnet;        ///< the solution with the coil's current zero
   std::optional<SweepErrorEstimate> error_estimate;  ///< if SweepOptions::error_estimate
+  /// A sweep that moves regions (T3.20): their names (and moving coils'); empty = the moving-coil
+  /// sweep on one mesh. Then every position has its own mesh (`mesh` is the first one's).
+  std::vector<std::string> moving;
 
   std::size_t failed() const {
     std::size_t n = 0;
@@ -141,11 +151,19 @@ struct SweepResult {
   }
 };
 
-/// Run the sweep of @p model. Throws InputError (no coil, moving regions, positions outside the
+/// Run the sweep of @p model (regions that move: run_moving_sweep). Throws InputError (no coil, positions outside the
 /// stroke, bad options) and SolverError/ConvergenceError when the field with the coil's current
 /// zero cannot be solved (nothing usable then). A position that fails is marked in its row
 /// (SweepRow::status, reason) and the sweep goes on; SweepResult::failed() counts them.
 SweepResult run_sweep(const mesh::Model& model, const SweepOptions& options);
+
+/// (T3.20) The sweep of a model whose regions move (`moves`, [sweep] moving): each position (and
+/// current) posed and meshed at x by solve_at() and solved from its own zero-current field; the
+/// force on the moving body (F_body, F_body_virtual: T3.19) and its detent force F_detent per
+/// row; F_virtual = F_body_virtual, K = (F_body - F_detent) / I. Positions are independent (no warm
+/// start across meshes): the result does not depend on the thread count. No error estimate and no
+/// kept solutions (each row has its own mesh: InputError for keep_solutions).
+SweepResult run_moving_sweep(const mesh::Model& model, const SweepOptions& options);
 
 /// (T3.17) The discretisation error of @p sweep (run_sweep of @p model with @p options) from a
 /// second sweep at options.error_positions of its positions (first, last and evenly between) on
