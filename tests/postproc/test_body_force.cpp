@@ -7,7 +7,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 
+#include <fmt/format.h>
+
+#include <vca/casefile/case.hpp>
 #include <vca/common/constants.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/postproc/body_force.hpp>
@@ -127,4 +133,62 @@ TEST(BodyForce, PaperStatorAgainstTheCoil) {
   EXPECT_FALSE(fm.valid);
   EXPECT_TRUE(std::isnan(fm.F_stress));
   EXPECT_NE(fm.reason.find("no air band"), std::string::npos) << fm.reason;
+}
+
+namespace {
+// On-axis field of a thick solenoid (inner radius a, outer b, from z1 to z2, current density J).
+double solenoid_Bz(double J, double a, double b, double z1, double z2, double z) {
+  auto F = [&](double xi) { return xi * std::log((b + std::hypot(b, xi)) / (a + std::hypot(a, xi))); };
+  return 0.5 * mu0 * J * (F(z - z1) - F(z - z2));
+}
+
+/// The force on a linear iron sphere (radius a mm, mu_r 1000) centred on the axis at z0 = 30 mm
+/// beyond the centre of cases/examples/solenoid_air.toml's coil, by the body's stress tensor.
+struct SphereForce {
+  double F = 0, F_dipole = 0;
+};
+SphereForce iron_sphere_in_gradient(double a_mm, double size_mm) {
+  const auto p = std::filesystem::path(::testing::TempDir()) / "sphere_gradient.toml";
+  {
+    std::ofstream f(p);
+    f << "[case]\nname = \"sphere_gradient\"\n"
+         "[materials.iron_mu1000]\ntype = \"linear\"\nmu_r = 1000\nsource = \"test\"\n"
+         "[[region]]\nname = \"winding\"\nmaterial = \"copper\"\nrect_mm = [10, 20, -20, 20]\n"
+         "[[coil]]\nregion = \"winding\"\nturns = 1000\ncurrent_A = 1.0\n"
+         "[[region]]\nname = \"sphere\"\nmaterial = \"iron_mu1000\"\n"
+      << fmt::format("polygon_mm = [[0, {0}], [0, {1}], [0, {0}]]\n", 30 + a_mm, 30 - a_mm)
+      << "arcs = [{edge = 2, angle_deg = 180}]\n"
+      << fmt::format("mesh_size_mm = {}\n", size_mm)
+      << "[boundary]\ntype = \"open\"\ncenter_z_mm = 0\nradius_mm = 60\n[mesh]\nsize_mm = 2\nmax_segment_deg = 3\n";
+  }
+  const casefile::Case c = casefile::load_case(p);
+  SolveAtOptions o;
+  o.solver = c.solver;
+  o.post = c.post;
+  const SolveAt at = solve_at(c.model, 0.0, o);
+  const ZeroCurrentReference zero{&at.zero.solution, at.setup.coil};
+  const BodyForce f = body_force(at.solver(), at.solution, {"sphere", {"sphere"}}, {}, zero);
+  EXPECT_TRUE(f.valid) << f.reason;
+  // The induced dipole m = 4 pi a^3 (mu_r - 1) / (mu_r + 2) H0 in the coil's field B0(z) on the
+  // axis: F_z = m dB0/dz = 4 pi a^3 / mu0 (mu_r - 1) / (mu_r + 2) B0 dB0/dz at the centre; the
+  // sphere's finite size adds O((a / L)^2), L the scale of the field's variation.
+  const double J = 1000 * 1.0 / (0.010 * 0.040), z0 = 0.030, h = 1e-6, a = a_mm * 1e-3, mur = 1000;
+  const double B0 = solenoid_Bz(J, 0.010, 0.020, -0.020, 0.020, z0);
+  const double dB = (solenoid_Bz(J, 0.010, 0.020, -0.020, 0.020, z0 + h) - solenoid_Bz(J, 0.010, 0.020, -0.020, 0.020, z0 - h)) / (2 * h);
+  SphereForce s;
+  s.F = f.F_stress;
+  s.F_dipole = 4 * std::numbers::pi * a * a * a / mu0 * (mur - 1) / (mur + 2) * B0 * dB;
+  std::printf("iron sphere a = %.1f mm in the solenoid's gradient: F %.6e N, dipole %.6e N, ratio - 1 = %.3e "
+              "(virtual %.6e N)\n", a_mm, s.F, s.F_dipole, s.F / s.F_dipole - 1, f.F_virtual);
+  return s;
+}
+}  // namespace
+
+TEST(BodyForce, IronSphereInAFieldGradientApproachesTheDipoleForce) {
+  const SphereForce big = iron_sphere_in_gradient(3.0, 0.3), small = iron_sphere_in_gradient(1.5, 0.15);
+  EXPECT_LT(big.F, 0);  // pulled towards the coil (the field grows towards z = 0)
+  const double e_big = big.F / big.F_dipole - 1, e_small = small.F / small.F_dipole - 1;
+  // The finite-size term is O((a / L)^2): halving a divides the deviation by ~4.
+  EXPECT_LT(std::abs(e_small), 0.02);
+  EXPECT_NEAR(e_big / e_small, 4.0, 1.0);
 }
