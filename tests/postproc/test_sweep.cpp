@@ -117,12 +117,14 @@ TEST(Sweep, InputErrors) {
   EXPECT_THROW(run_sweep(test::paper_case().model, so), common::InputError);  // not strictly increasing
   so.x = {10e-3, 70e-3};
   EXPECT_THROW(run_sweep(test::paper_case().model, so), common::InputError);  // outside the stroke
-  // A generic case whose regions move cannot use one fixed mesh.
+  // A generic case whose regions move is meshed per position (issue 19, T3.20): frames, which
+  // need one fixed mesh, are refused.
   mesh::Model c;
   c.source = "moving.toml";
   c.base = test::coaxial_problem(test::CoaxialCoils{}, 1.0, 1.0, 1e-3);
   c.base.regions[0].moves = true;
   so.x = {0.0};
+  so.keep_solutions = true;
   EXPECT_THROW(run_sweep(c, so), common::InputError);
 }
 
