@@ -44,15 +44,15 @@ std::vector<std::string> split(const std::string& line) {
 }
 }  // namespace
 
-CsvTable read_csv(const std::filesystem::path& file) {
+CsvTable read_csv(const std::filesystem::path& file, CsvNan nan) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw InputError(file.string(), "", 0, "is a directory, not a CSV file");
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), "", 0, "cannot open file");
-  return parse_csv(in, file.string());
+  return parse_csv(in, file.string(), nan);
 }
 
-CsvTable parse_csv(std::istream& in, const std::string& source) {
+CsvTable parse_csv(std::istream& in, const std::string& source, CsvNan nan) {
   const std::filesystem::path file(source);
   CsvTable t;
   std::string line;
@@ -88,7 +88,8 @@ CsvTable parse_csv(std::istream& in, const std::string& source) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       char* end = nullptr;
       const double v = std::strtod(cells[i].c_str(), &end);
-      if (cells[i].empty() || end == nullptr || *end != '\0' || !std::isfinite(v))
+      if (cells[i].empty() || end == nullptr || *end != '\0' || std::isinf(v) ||
+          (std::isnan(v) && nan == CsvNan::Reject))
         throw InputError(file.string(), t.columns[i], lineno,
                          fmt::format("'{}' is not a finite number", clip(cells[i])));
       row.push_back(v);

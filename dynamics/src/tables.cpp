@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 #include <fmt/format.h>
 
 #include <vca/common/csv.hpp>
 #include <vca/common/error.hpp>
+#include <vca/common/log.hpp>
 #include <vca/common/units.hpp>
 
 namespace vca::dynamics {
@@ -72,7 +74,10 @@ std::vector<int> data_lines(const std::filesystem::path& file) {
 
 ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kind) {
   const std::string src = file.string();
-  const common::CsvTable csv = common::read_csv(file);
+  // A sweep's table marks a failed position (status != 0) with NaN values, and a value that is
+  // not defined (F_stress_N where no air surrounds the coil) is NaN too: read them, and skip the
+  // rows whose x, K or L is NaN (issue 13.3).
+  const common::CsvTable csv = common::read_csv(file, common::CsvNan::Allow);
   const std::vector<int> lines = data_lines(file);
   auto line_of = [&](std::size_t i) { return i < lines.size() ? lines[i] : 0; };
 
@@ -110,23 +115,36 @@ ActuatorTables read_tables(const std::filesystem::path& file, InductanceKind kin
     }
     if (!I.empty()) I0 = I.front();
   }
-  const auto K = csv.values("K_N_per_A", src);
+  const auto K_all = csv.values("K_N_per_A", src);
   const auto L_mH = csv.values(L_col, src);
-  if (x_mm.size() < 2)
-    throw common::InputError(src, "x_mm", line_of(0), fmt::format("need at least 2 data rows, got {}", x_mm.size()));
-  std::vector<double> x(x_mm.size()), L(x_mm.size());
+  std::vector<double> x, K, L;
+  std::size_t skipped = 0;
+  double x_last = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < x_mm.size(); ++i) {
-    if (i > 0 && !(x_mm[i] > x_mm[i - 1]))
+    if (std::isnan(x_mm[i]))
+      throw common::InputError(src, "x_mm", line_of(i), "x is NaN: every row needs its position");
+    if (!(x_mm[i] > x_last))
       throw common::InputError(src, "x_mm", line_of(i),
-                       fmt::format("x must be strictly increasing ({} mm after {} mm)", x_mm[i],
-                                   x_mm[i - 1]));
+                       fmt::format("x must be strictly increasing ({} mm after {} mm)", x_mm[i], x_last));
+    x_last = x_mm[i];
+    if (std::isnan(K_all[i]) || std::isnan(L_mH[i])) {
+      common::log::warn("{}:{}: K or {} is NaN at x = {} mm (a failed sweep position): row skipped", src, line_of(i),
+                        L_col, x_mm[i]);
+      ++skipped;
+      continue;
+    }
     if (!(L_mH[i] > 0))
       throw common::InputError(src, L_col, line_of(i),
                        fmt::format("inductance must be positive (got {} mH)", L_mH[i]));
-    x[i] = x_mm[i] * common::units::mm;
-    L[i] = L_mH[i] * common::units::mH;
+    x.push_back(x_mm[i] * common::units::mm);
+    K.push_back(K_all[i]);
+    L.push_back(L_mH[i] * common::units::mH);
   }
-  ActuatorTables t = ActuatorTables::from_columns(src, std::move(x), K, std::move(L), L_col);
+  if (x.size() < 2)
+    throw common::InputError(src, "x_mm", line_of(0),
+                             fmt::format("need at least 2 data rows with finite K and {}, got {}{}", L_col, x.size(),
+                                         skipped ? fmt::format(" ({} skipped: NaN)", skipped) : std::string()));
+  ActuatorTables t = ActuatorTables::from_columns(src, std::move(x), std::move(K), std::move(L), L_col);
   t.I0 = I0;
   return t;
 }

@@ -141,8 +141,13 @@ SaturationReport SaturationAnalyzer::analyze(const Eigen::VectorXd& A) const {
       ir.volume_m3 = vol;
       ir.fraction_above_knee = above / vol;
       ir.B_mean_T = mean / vol;
+      // The pointwise maximum over the quadrature points and the lattice samples both: every disc
+      // average is a mean of lattice samples, so B_avg_max_T <= B_max_T always (issue 13.2: with
+      // the quadrature points alone the average exceeded it by up to 3.7 % on some designs).
       ir.B_max_T = qmax[reg];
       ir.B_max_at = qmax_at[reg];
+      for (std::size_t i = 0; i < L.samples.size(); ++i)
+        if (Babs[i] > ir.B_max_T) ir.B_max_T = Babs[i], ir.B_max_at = sampler_.point(L.samples[i]);
       const std::vector<double> avg = sampler_.disc_average(L, Babs, radius);
       double above_avg = 0;
       for (std::size_t i = 0; i < avg.size(); ++i) {

@@ -327,11 +327,20 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       if (row.I == 0) row.K = row.kB_exact;  // (T3.8): the limit of F/I (evaluate_row gives F/I otherwise)
     }
   }
-  for (const auto& row : res.rows)
-    if (std::isnan(row.F_stress)) {
-      common::log::warn("stress tensor not available (F_stress_N = nan): the driven coil is not surrounded by air");
-      break;
-    }
+  {
+    std::size_t n_nan = 0;
+    const SweepRow* first = nullptr;
+    for (const auto& row : res.rows)
+      if (row.ok() && std::isnan(row.F_stress)) {
+        if (!first) first = &row;
+        ++n_nan;
+      }
+    if (first)
+      common::log::warn("stress tensor not available at {} of {} positions (F_stress_N = nan, first at x = {:.6g} mm): "
+                        "the coil touches non-air material there (iron, a magnet or the boundary), so no air band "
+                        "carries the stress-tensor weight; F_lorentz_N and F_virtual_N are unaffected",
+                        n_nan, res.rows.size(), first->x / common::units::mm);
+  }
   for (const auto& w : pool.all()) {
     SweepTimings& T = res.timings;
     T.setup += w->t.setup;

@@ -85,7 +85,7 @@ nlohmann::json Document::load_json(const std::string& rel) {
 std::optional<common::CsvTable> Document::load_csv(const std::string& rel) {
   if (rel.empty()) return std::nullopt;
   try {
-    return common::read_csv(dir_ / rel);
+    return common::read_csv(dir_ / rel, common::CsvNan::Allow);  // NaN marks failed rows: gaps in charts
   } catch (const std::exception& e) {
     notes_.push_back(fmt::format("{}: not readable as CSV ({})", rel, e.what()));
     return std::nullopt;

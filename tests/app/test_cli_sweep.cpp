@@ -65,6 +65,38 @@ TEST(CliSweep, WritesTableAndJsonThatSimulateReads) {
   EXPECT_TRUE(std::filesystem::exists(sim / "sim.json")) << s.output;
 }
 
+// Issue 13.3: with s = x3 + l_m (66 mm, allowed) the coil rests on the bottom plate at x = 0: no
+// air band for the stress tensor there, so F_stress_N is NaN in that row (with a warning saying
+// where and why), and vca simulate still reads the table (it needs x, K and L only).
+TEST(CliSweep, CoilRestingOnThePlateGivesNaNStressAndSimulateStillRuns) {
+  std::ifstream in(source("cases/paper_cvca.toml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"s_mm = 65          # stroke", "s_mm = 66          # stroke"},
+           {"x_start_mm = 0\nx_stop_mm = 65\nx_step_mm = 0.5", "x_mm = [0, 33, 66]"}}) {
+    const auto pos = text.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    text.replace(pos, from.size(), to);
+  }
+  const auto file = std::filesystem::path(::testing::TempDir()) / "cli_sweep_s66.toml";
+  std::ofstream(file) << text << "\n";
+  const auto dir = fresh_dir("cli_sweep_s66");
+  const auto r = run_vca("sweep " + file.string() + " -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("touches non-air material"), std::string::npos) << r.output;
+  std::ifstream t(dir / "table.csv");
+  std::string header, first;
+  std::getline(t, header);
+  std::getline(t, first);
+  EXPECT_NE(first.find("nan"), std::string::npos) << first;
+  const auto sim = fresh_dir("cli_sweep_s66_sim");
+  const auto s = run_vca("simulate " + file.string() + " --tables " + (dir / "table.csv").string() + " -o " +
+                         sim.string());
+  EXPECT_EQ(s.code, 0) << s.output;
+}
+
 // `vca sweep --currents` (issue 15): besides table.csv and table_I<k>.csv, the maps maps.csv
 // (long format, sorted by x then I, every position at every current) and maps.json; `vca
 // simulate --tables maps.csv` runs the psi(x, i)/F(x, i) model (sim.json table_model), and the

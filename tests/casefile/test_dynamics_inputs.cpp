@@ -2,6 +2,8 @@
 // PCHIP; step metrics; plot rasteriser.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cmath>
 #include <fstream>
 
@@ -61,6 +63,24 @@ TEST(Tables, ValidationNamesColumnAndLine) {
   EXPECT_EQ(t.L_column, "L_app_mH");
   EXPECT_DOUBLE_EQ(t.L_of_x(0.0), 12e-3);
   EXPECT_DOUBLE_EQ(t.x_hi(), 65e-3);
+}
+
+// Issue 13.3: a sweep's table marks an undefined value (F_stress_N where the coil touches iron) and
+// a failed position (every value but x and I) with NaN. vca simulate reads such a table, skips the
+// rows without K or L and keeps the rest; infinities and NaN positions stay errors.
+TEST(Tables, NaNCellsAndFailedRows) {
+  const auto t = read_tables(write("nan.csv", "x_mm,I_A,F_stress_N,K_N_per_A,L_inc_mH,status\n0,1,nan,5,10,0\n"
+                                              "1,1,nan,nan,nan,1\n2,1,3,5.5,10.5,0\n"));
+  EXPECT_DOUBLE_EQ(t.x_hi(), 2e-3);
+  EXPECT_NEAR(t.L_of_x(1e-3), 10.25e-3, 1e-6);  // the failed row is not a knot
+  auto e = table_error("x_mm,K_N_per_A,L_inc_mH\n0,5,10\nnan,5,10\n");
+  EXPECT_EQ(e.key(), "x_mm");
+  EXPECT_EQ(e.line(), 3);
+  e = table_error("x_mm,K_N_per_A,L_inc_mH\n0,5,10\n1,inf,10\n");
+  EXPECT_EQ(e.key(), "K_N_per_A");
+  e = table_error("x_mm,K_N_per_A,L_inc_mH\n0,5,10\n1,nan,10\n");  // one usable row left
+  EXPECT_EQ(e.key(), "x_mm");
+  EXPECT_NE(std::string(e.what()).find("1 skipped"), std::string::npos) << e.what();
 }
 
 TEST(Params, StrictKeysAndChecks) {

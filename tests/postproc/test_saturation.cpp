@@ -10,6 +10,7 @@
 #include <vca/common/constants.hpp>
 #include <vca/mesh/mesher.hpp>
 #include <vca/postproc/saturation.hpp>
+#include <vca/postproc/sweep.hpp>
 #include <vca/solver/magnetostatic_solver.hpp>
 
 #include "fixtures.hpp"
@@ -141,6 +142,24 @@ TEST(Saturation, KneeFractionMaximaAndElementMap) {
     }
     EXPECT_NEAR(eB[t], 150 * b.m.centroid(t).x(), 150 * 0.5e-3);
   }
+}
+
+// Issue 13.2: the disc-averaged maximum never exceeds the pointwise maximum (both over the same
+// lattice samples, the pointwise one over the quadrature points too), in every iron region of the
+// paper case over a short sweep and at a field with a steep gradient.
+TEST(Saturation, DiscAverageNeverExceedsThePointwiseMaximum) {
+  SweepOptions so;
+  so.x = {0.0, 32.5e-3, 65e-3};
+  so.progress = false;
+  const SweepResult r = run_sweep(test::paper_case().model, so);
+  for (const SweepRow& row : r.rows) {
+    EXPECT_LE(row.sat.B_avg_max_iron_T, row.sat.B_max_iron_T) << row.x;
+    for (const IronRegionReport& ir : row.sat.iron) EXPECT_LE(ir.B_avg_max_T, ir.B_max_T) << ir.region << " " << row.x;
+  }
+  const Blocks b;
+  solver::MagnetostaticSolver sv(b.pb, b.m);
+  const SaturationReport rep = SaturationAnalyzer(sv, PostprocOptions{}).analyze(quadratic_A(b.m, 50.0));
+  for (const IronRegionReport& ir : rep.iron) EXPECT_LE(ir.B_avg_max_T, ir.B_max_T);
 }
 
 TEST(Saturation, MagnetOperatingPointAndDemagnetisationCheck) {

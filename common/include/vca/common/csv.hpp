@@ -19,10 +19,15 @@ struct CsvTable {
   std::vector<double> values(const std::string& name, const std::string& source) const;
 };
 
+/// Whether a cell may read NaN ("nan", "NaN", as write_csv writes a value that is not defined,
+/// e.g. a failed sweep row): tables written by vca allow it, input data (B-H curves, measured
+/// data) do not. Infinities are never accepted.
+enum class CsvNan { Reject, Allow };
+
 /// Read a numeric CSV; throws InputError (file, line) on malformed content.
-CsvTable read_csv(const std::filesystem::path& file);
+CsvTable read_csv(const std::filesystem::path& file, CsvNan nan = CsvNan::Reject);
 /// The same from a stream; @p source names it in error messages.
-CsvTable parse_csv(std::istream& in, const std::string& source);
+CsvTable parse_csv(std::istream& in, const std::string& source, CsvNan nan = CsvNan::Reject);
 
 /// Write @p table with full double precision (%.17g is not needed for reports; 10 significant
 /// digits keep 1e-10 relative, far below every tolerance).

@@ -30,7 +30,7 @@ struct IronRegionReport {
   double B_knee_T = 0;              ///< knee used [T]
   double volume_m3 = 0;             ///< lattice estimate of the region's volume [m^3]
   double fraction_above_knee = 0;   ///< (T3.10) [-]
-  double B_max_T = 0;               ///< pointwise maximum (quadrature points) (T3.12)
+  double B_max_T = 0;               ///< pointwise maximum over the quadrature points and lattice samples (T3.12)
   mesh::Point B_max_at{0, 0};       ///< [m]
   double B_avg_max_T = 0;           ///< maximum of the disc-averaged |B| (T3.11)
   mesh::Point B_avg_max_at{0, 0};   ///< disc centre [m]
