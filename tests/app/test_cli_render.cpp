@@ -72,14 +72,14 @@ TEST(CliRender, BadOptionsExitTwoAndWriteNothing) {
   }
 }
 
-// Requests the renderer itself refuses (an image too small for its labels, thousands of flux
-// lines) are input errors too: exit 2, not 4 (internal error), and nothing written.
+// Requests the renderer itself refuses (thousands of flux lines) are input errors too: exit 2,
+// not 4 (internal error), and nothing written. The smallest documented size (64 x 64) is a
+// thumbnail without labels (issue 13), not an error.
 TEST(CliRender, RequestsTheRendererRefusesExitTwo) {
   const auto dir = fresh_dir("cli_render_tiny");
   const auto r = run_vca("render " + source("cases/paper_cvca.toml") + " --size 64x64 -o " + dir.string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("too small for the labels"), std::string::npos) << r.output;
-  expect_no_output(dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "flux_density.png")) << r.output;
   const auto file = std::filesystem::path(::testing::TempDir()) / "cli_render_dense.toml";
   {
     std::ifstream in(source("cases/paper_cvca.toml"));

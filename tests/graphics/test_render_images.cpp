@@ -354,7 +354,15 @@ TEST_F(RenderImages, UserOptionErrorsAreInputErrors) {
     }
     return "no InputError";
   };
-  EXPECT_NE(message(small(64, 64)).find("too small for the labels"), std::string::npos);
+  // The smallest size is a thumbnail without text (issue 13: size_px = [64, 64] is documented):
+  // the field fills the image left of the colour bar.
+  {
+    const auto img = renderer().flux_density(f.mesh, f.psi, f.B, small(64, 64));
+    EXPECT_EQ(img.image.width, 64);
+    EXPECT_EQ(img.image.height, 64);
+    EXPECT_GT(img.frame.x1 - img.frame.x0, 20.0);
+    EXPECT_GT(img.frame.cbar_x0, img.frame.x1);
+  }
   EXPECT_NE(message(small(9000, 480)).find("outside 64..8192"), std::string::npos);
   PlotOptions o = small();
   o.B_max = 0.0;

@@ -57,6 +57,40 @@ mesh::Box auto_window(const LayoutSpec& spec, double aspect) {
 
 }  // namespace
 
+namespace {
+// A thumbnail: no text; a 1 px margin, the colour bar a strip of 6 % of the width at the right.
+Layout thumbnail_layout(const LayoutSpec& spec) {
+  const int W = spec.width, H = spec.height;
+  Layout L;
+  L.text = false;
+  L.s = std::max(1.0, std::min(W, H) / 40.0);
+  L.tick_len = 0;
+  L.line_w = 1.0;
+  const double m = 1, cbar_w = std::max(3.0, 0.06 * W), cbar_gap = std::max(2.0, 0.02 * W);
+  const double aw = W - 2 * m - cbar_gap - cbar_w, ah = H - 2 * m;
+  const mesh::Box window = spec.window ? *spec.window : auto_window(spec, aw / ah);
+  const double ww = window.r1 - window.r0, wh = window.z1 - window.z0;
+  const double scale = std::min(aw / ww, ah / wh);
+  PlotFrame& f = L.frame;
+  f.window = window;
+  f.px_per_m = scale;
+  f.x0 = std::round(m + (aw - ww * scale) / 2);
+  f.y0 = std::round(m + (ah - wh * scale) / 2);
+  f.x1 = f.x0 + ww * scale;
+  f.y1 = f.y0 + wh * scale;
+  f.cbar_x0 = std::round(W - m - cbar_w);
+  f.cbar_x1 = W - m;
+  f.cbar_y0 = m;
+  f.cbar_y1 = H - m;
+  if (spec.cbar_top_box) {
+    L.cbar_box_y0 = f.cbar_y0;
+    L.cbar_box_y1 = std::round(f.cbar_y0 + 0.1 * (f.cbar_y1 - f.cbar_y0));
+    f.cbar_y0 = L.cbar_box_y1 + 1;
+  }
+  return L;
+}
+}  // namespace
+
 Layout compute_layout(const LayoutSpec& spec, const Font& font) {
   const int W = spec.width, H = spec.height;
   if (W < 64 || H < 64 || W > 8192 || H > 8192)
@@ -86,8 +120,7 @@ Layout compute_layout(const LayoutSpec& spec, const Font& font) {
   for (int pass = 0; pass < 2; ++pass) {
     const double left = m + 1.2 * L.label_px + 0.4 * s + z_label_w + 0.3 * s + L.tick_len;
     const double aw = W - left - right, ah = H - top - bottom;
-    if (aw < 16 || ah < 16)
-      throw common::InputError("", "", 0, fmt::format("render: image {}x{} too small for the labels", W, H));
+    if (aw < 16 || ah < 16) return thumbnail_layout(spec);
     window = spec.window ? *spec.window : auto_window(spec, aw / ah);
     const double ww = window.r1 - window.r0, wh = window.z1 - window.z0;
     const double scale = std::min(aw / ww, ah / wh);

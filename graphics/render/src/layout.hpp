@@ -40,6 +40,9 @@ struct Layout {
   double title_y = 0, subtitle_y = 0;  ///< baselines [px]
   double cbar_box_y0 = 0, cbar_box_y1 = 0;  ///< the box above the colour bar (cbar_top_box)
   TickSet r_ticks, z_ticks;  ///< in mm
+  /// false: a thumbnail too small for legible labels (below about 300 x 200 px): the field and
+  /// the colour bar fill the image, no text is drawn (issue 13: size_px = [64, 64]).
+  bool text = true;
 };
 
 /// Throws std::invalid_argument for sizes outside 64..8192 px or an empty window.

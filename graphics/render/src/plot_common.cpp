@@ -235,6 +235,7 @@ void draw_colorbar_gl(Canvas& c, const Layout& L, const std::vector<double>& tic
 }
 
 void draw_axes_text(Image& img, const Layout& L, const Font& font) {
+  if (!L.text) return;
   const PlotFrame& f = L.frame;
   const double y_lab = f.y1 + L.tick_len + 0.3 * L.s + font.ascent(L.tick_px);
   for (std::size_t i = 0; i < L.r_ticks.values.size(); ++i)
@@ -254,6 +255,7 @@ void draw_axes_text(Image& img, const Layout& L, const Font& font) {
 
 void draw_colorbar_text(Image& img, const Layout& L, const TickSet& ticks, const std::string& label,
                         const Font& font) {
+  if (!L.text) return;
   const PlotFrame& f = L.frame;
   const double x = f.cbar_x1 + L.tick_len + 0.3 * L.s;
   const double mid_y = 0.35 * font.ascent(L.tick_px);
@@ -269,6 +271,7 @@ void draw_colorbar_text(Image& img, const Layout& L, const TickSet& ticks, const
 
 void draw_titles(Image& img, const Layout& L, const std::string& title, const std::string& subtitle,
                  const Resources& res) {
+  if (!L.text) return;
   const double cx = 0.5 * (L.frame.x0 + L.frame.cbar_x1);
   if (!title.empty()) res.bold.draw(img, cx, L.title_y, title, L.title_px, kText, Align::Center);
   res.regular.draw(img, cx, title.empty() ? L.title_y : L.subtitle_y, subtitle, L.subtitle_px, kText, Align::Center);

@@ -233,9 +233,10 @@ SaturationImage draw_saturation(Resources& res, const mesh::TriMesh& mesh, std::
   std::string cbar_label = "|B| / B_knee";
   if (knee0 > 0 && one_knee) cbar_label += fmt::format("   (B_knee = {:g} T)", knee0);
   draw_colorbar_text(out.image, L, cticks, cbar_label, res.regular);
-  res.regular.draw(out.image, f.cbar_x1 + L.tick_len + 0.3 * L.s, 0.5 * (L.cbar_box_y0 + L.cbar_box_y1) + 0.35 * res.regular.ascent(L.tick_px),
-                   "> 1", L.tick_px, kText);
-  if (out.max_in_view) {
+  if (L.text)
+    res.regular.draw(out.image, f.cbar_x1 + L.tick_len + 0.3 * L.s,
+                     0.5 * (L.cbar_box_y0 + L.cbar_box_y1) + 0.35 * res.regular.ascent(L.tick_px), "> 1", L.tick_px, kText);
+  if (out.max_in_view && L.text) {
     const double x = bx + 0.4 * L.s;
     const double y = by + 0.25 * L.s + res.regular.ascent(lpx);
     for (std::size_t i = 0; i < label.size(); ++i)
