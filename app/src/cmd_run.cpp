@@ -91,7 +91,8 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                            {"git_hash", report::git_hash()},
                            {"case_sha256", report::sha256_file(case_file)},
                            {"started_utc", report::utc_now()},
-                           {"threads", common::default_thread_count()}};
+                           {"threads", common::default_thread_count()},
+                           {"overrides", c.overrides}};  // --set section.key=value, applied to the case file
   const double x = c.default_x();
   // Every section is read before any work, so that a bad key fails at once (exit 2).
   const RenderSettings render_settings = c.render;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <new>
 
+#include <vca/casefile/case.hpp>
 #include <vca/common/error.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
   bool quiet = false, verbose = false;
   app.add_flag("-q,--quiet", quiet, "Only print errors");
   app.add_flag("-v,--verbose", verbose, "Print debug messages");
+  std::vector<std::string> overrides;
+  app.add_option("--set", overrides,
+                 "Override a case-file key: --set section.key=value (repeatable; e.g. --set cvca.g_mm=6 "
+                 "--set mesh.size_mm=0.5); applied to every case file the command reads")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  // -q, -v and --set are accepted after the subcommand too (issue 13.8).
+  app.fallthrough(true);
 
   vca::app::Action action;
   vca::app::register_run(app, action);
@@ -52,6 +61,11 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : vca::common::exit_input_error;
   }
+  // -q: only errors, also no summary lines of the commands (their stdout; errors go to stderr).
+  if (quiet) {
+    std::fflush(stdout);
+    if (std::freopen("/dev/null", "w", stdout) == nullptr) std::fprintf(stderr, "warning: -q: cannot silence stdout\n");
+  }
   vca::common::log::set_level(quiet ? vca::common::log::Level::Error
                             : (verbose ? vca::common::log::Level::Debug : vca::common::log::Level::Info));
   std::signal(SIGINT, on_signal);
@@ -59,6 +73,7 @@ int main(int argc, char** argv) {
   try {
     // The output directory is checked before any work (issue 13: `-o ''` or `-o FILE` failed
     // with an internal error after the whole run).
+    vca::casefile::set_default_overrides(overrides);
     for (const CLI::App* sub : app.get_subcommands())
       if (const CLI::Option* out = sub->get_option_no_throw("--out"))
         vca::common::check_output_target(out->results().empty() ? out->get_default_str() : out->results().back());

@@ -17,12 +17,36 @@ const toml::table* detail::section(const toml::table& root, const std::string& f
   return table;
 }
 
+namespace {
+Case load_case_impl(const std::filesystem::path& file);
+}
+
+// An error in a key that an override set is reported as the override's (no file line).
 Case load_case(const std::filesystem::path& file) {
+  try {
+    return load_case_impl(file);
+  } catch (const common::InputError& e) {
+    for (const auto& text : default_overrides()) {
+      const Override o = parse_override(text);
+      std::string path;
+      for (std::size_t i = 0; i < o.path.size(); ++i) path += (i ? "." : "") + o.path[i];
+      if (e.key() == path || e.key().rfind(path + ".", 0) == 0 || e.key().rfind(path + "[", 0) == 0)
+        throw common::InputError(e.file(), e.key(), 0, fmt::format("{} (set on the command line: --set {})", e.reason(), text));
+    }
+    throw;
+  }
+}
+
+namespace {
+Case load_case_impl(const std::filesystem::path& file) {
   Case c;
   c.file = file;
   const std::string fname = file.string();
-  const toml::table root = TomlReader::parse_file(file);
-  if (root.empty())
+  toml::table root = TomlReader::parse_file(file);
+  c.overrides = default_overrides();
+  const bool empty_file = root.empty();
+  detail::apply_overrides(root, c.overrides, fname);
+  if (empty_file)
     throw common::InputError(fname, "", 0,
                              "the case file is empty (it needs a [cvca] block or [[region]] tables; "
                              "see docs/case-format.md)");
@@ -40,6 +64,7 @@ Case load_case(const std::filesystem::path& file) {
   top.finish();
   return c;
 }
+}  // namespace
 
 design::DesignSettings design_settings(const Case& c) {
   if (c.design) return *c.design;

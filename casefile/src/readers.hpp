@@ -13,6 +13,9 @@
 
 namespace vca::casefile::detail {
 
+/// Apply `--set` overrides to a parsed document (overrides.cpp).
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides, const std::string& file);
+
 /// The table of top-level section @p key, nullptr if absent; InputError if it is not a table.
 const toml::table* section(const toml::table& root, const std::string& file, const std::string& key);
 

@@ -149,3 +149,33 @@ TEST(Cli, MainJobWritesEveryStage) {
   EXPECT_EQ(j["report"]["bytes"].get<std::size_t>(), std::filesystem::file_size(dir / "report.html"));
   EXPECT_GE(j["report"]["images"].get<int>(), 16);  // render 3 + 2, sweep 5, simulate 4, pareto 2
 }
+
+// Issue 13.8: `--set section.key=value` overrides a case-file key for one run (before or after
+// the subcommand), with the case's own checks and messages that name the override; -q after the
+// subcommand silences the summary.
+TEST(Cli, SetOverridesACaseKeyAndQuietAfterTheSubcommand) {
+  const auto base = fresh_dir("cli_set_base"), dir = fresh_dir("cli_set");
+  ASSERT_EQ(run_vca("solve " + source("cases/paper_cvca.toml") + " --set mesh.size_mm=2 -o " + base.string()).code, 0);
+  const auto r = run_vca("solve " + source("cases/paper_cvca.toml") +
+                         " --set mesh.size_mm=2 --set cvca.g_mm=6 --set cvca.core_material=steel_1010 -q -o " +
+                         dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(r.output.empty()) << r.output;  // -q: nothing on stdout or stderr
+  // A wider gap (5 -> 6 mm) with the same magnet changes the force: the override took effect.
+  const double F0 = read_json(base / "solve.json")["coils"][0]["F_lorentz_N"].get<double>();
+  const double F1 = read_json(dir / "solve.json")["coils"][0]["F_lorentz_N"].get<double>();
+  EXPECT_GT(std::abs(F1 - F0), 0.05 * F0) << F0 << " " << F1;
+  for (const auto& [set, msg] : std::vector<std::pair<std::string, std::string>>{
+           {"cvca.g_mmm=6", "did you mean 'g_mm'? (set on the command line: --set cvca.g_mmm=6)"},
+           {"cvca.g_mm=-1", "--set cvca.g_mm=-1"},
+           {"cvca.g_mm=[1", "is not a TOML value"},
+           {"cvca.r_mm.x=1", "is not a table"},
+           {"=1", "expected section.key=value"},
+           {"cvca.g_mm=", "no value"}}) {
+    const auto bad = fresh_dir("cli_set_bad");
+    const auto e = run_vca("--set \"" + set + "\" solve " + source("cases/paper_cvca.toml") + " -o " + bad.string());
+    EXPECT_EQ(e.code, 2) << set << ": " << e.output;
+    EXPECT_NE(e.output.find(msg), std::string::npos) << set << ": " << e.output;
+    expect_no_output(bad);
+  }
+}

@@ -60,14 +60,30 @@ struct Case {
   std::vector<postproc::BodySpec> bodies;  ///< [[body]]: force on these (solve.json `bodies`)
   std::optional<design::DesignSettings> design;      ///< [design], if the case has one
   std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
+  std::vector<std::string> overrides;    ///< the `--set` overrides applied to the file
 
   const std::string& name() const { return model.name; }
   double default_x() const { return model.default_x(); }
 };
 
 /// Read, convert and validate a case file: every section, strictly (a misspelt key is an error
-/// naming the file, key and line). Throws InputError on any problem.
+/// naming the file, key and line), with the default overrides (set_default_overrides) applied
+/// first. Throws InputError on any problem.
 Case load_case(const std::filesystem::path& file);
+
+/// One `--set section.key=value` override: the key path and the value as TOML text.
+struct Override {
+  std::vector<std::string> path;
+  std::string value;
+};
+/// Parse "section.key=value" (the value a TOML value; a plain word is a string). InputError
+/// (key "--set") for a malformed override.
+Override parse_override(const std::string& text);
+/// The overrides every load_case() applies (the command line's `--set`, issue 13.8): each
+/// replaces or adds the key in the parsed file before it is read, so the case's own checks apply
+/// to it. Checked here (InputError for a malformed one). Process-wide, like the log level.
+void set_default_overrides(std::vector<std::string> overrides);
+std::vector<std::string> default_overrides();
 
 /// The [design] settings of @p c: its own section, or every default (the paper's problem) with
 /// N and the materials from its [cvca]. Throws InputError (e.g. no usable magnet material).
