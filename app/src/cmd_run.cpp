@@ -195,7 +195,8 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                          std::find(sweep.currents.begin(), sweep.currents.end(), 0.0) != sweep.currents.end();
     const std::string table =
         has_map ? "sweep/maps.csv" : (sweep.currents.size() > 1 ? "sweep/table_I1.csv" : "sweep/table.csv");
-    const dynamics::ActuatorTables tables = dynamics::read_actuator_tables(out.staged(table), dyn_params->L_kind);
+    dynamics::ActuatorTables tables = dynamics::read_actuator_tables(out.staged(table), dyn_params->L_kind);
+    tables.source = (out.final_dir() / table).string();  // where it will be, not the staging (issue 13.6)
     const dynamics::SimResult sim = dynamics::simulate(*dyn_params, tables);
     dynamics::write_simulation(out, *dyn_params, tables, sim, "simulate/");
     const auto sim_json = nlohmann::ordered_json::parse(dynamics::summary_json(*dyn_params, tables, sim));
@@ -263,7 +264,8 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
         postproc::write_sweep_outputs(out, "recommended/map/", ms);
         const bool map_ok = ms.failed() == 0;
         const std::string table = map_ok ? "recommended/map/maps.csv" : "recommended/sweep/table.csv";
-        const dynamics::ActuatorTables tables = dynamics::read_actuator_tables(out.staged(table), dyn_params->L_kind);
+        dynamics::ActuatorTables tables = dynamics::read_actuator_tables(out.staged(table), dyn_params->L_kind);
+        tables.source = (out.final_dir() / table).string();
         const dynamics::SimResult sim = dynamics::simulate(*dyn_params, tables);
         dynamics::write_simulation(out, *dyn_params, tables, sim, "recommended/simulate/");
         vj["recommended_map"] = {{"file", "recommended/map/maps.csv"},

@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
     // The output directory is checked before any work (issue 13: `-o ''` or `-o FILE` failed
     // with an internal error after the whole run).
     vca::casefile::set_default_overrides(overrides);
+    // Each command's outputs are listed in its own manifest (.vca-<command>.files, issue 13.6).
+    for (const CLI::App* sub : app.get_subcommands()) vca::common::OutputDir::set_default_owner(sub->get_name());
     for (const CLI::App* sub : app.get_subcommands())
       if (const CLI::Option* out = sub->get_option_no_throw("--out"))
         vca::common::check_output_target(out->results().empty() ? out->get_default_str() : out->results().back());
