@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 #include <fmt/format.h>
 
@@ -11,6 +14,49 @@ namespace vca::casefile {
 
 TomlReader::TomlReader(std::string file, const toml::table& table, std::string path)
     : file_(std::move(file)), table_(table), path_(std::move(path)) {}
+
+namespace {
+// TOML 1.0 allows non-ASCII characters only in strings and comments. toml++ 3.3 (Debian 12)
+// classifies a non-ASCII character met elsewhere through tables that reach
+// __builtin_unreachable() for some code points (U+00C8 in a key: undefined behaviour, found by
+// tests/fuzz/fuzz_case). So such a character is refused here, before toml++ sees the text, with
+// its line: a small scanner that skips comments and the four kinds of strings.
+void check_ascii_outside_strings(const std::string& text, const std::string& file) {
+  int line = 1;
+  std::size_t i = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;  // a UTF-8 byte-order mark
+  const std::size_t n = text.size();
+  while (i < n) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line, ++i;
+    } else if (c == '#') {
+      while (i < n && text[i] != '\n') ++i;
+    } else if ((c == '"' || c == '\'') && text.compare(i, 3, std::string(3, c)) == 0) {
+      const std::string close(3, c);  // multi-line string
+      i += 3;
+      while (i < n && text.compare(i, 3, close) != 0) {
+        if (text[i] == '\n') ++line;
+        if (c == '"' && text[i] == '\\' && i + 1 < n) ++i;
+        ++i;
+      }
+      i += 3;
+    } else if (c == '"' || c == '\'') {
+      ++i;
+      while (i < n && text[i] != c && text[i] != '\n') {
+        if (c == '"' && text[i] == '\\' && i + 1 < n) ++i;
+        ++i;
+      }
+      ++i;
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      throw common::InputError(file, "", line,
+                               "a non-ASCII character outside a string or a comment (TOML keys and values other "
+                               "than strings are ASCII; quote the text)");
+    } else {
+      ++i;
+    }
+  }
+}
+}  // namespace
 
 toml::table TomlReader::parse_file(const std::filesystem::path& file) {
   std::error_code ec;
@@ -20,8 +66,12 @@ toml::table TomlReader::parse_file(const std::filesystem::path& file) {
   if (!std::filesystem::exists(st)) throw common::InputError(file.string(), "", 0, "file not found");
   if (std::filesystem::is_directory(st))
     throw common::InputError(file.string(), "", 0, "is a directory, not a case file (give the .toml file)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw common::InputError(file.string(), "", 0, "cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  check_ascii_outside_strings(text, file.string());
   try {
-    return toml::parse_file(file.string());
+    return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw common::InputError(file.string(), "", static_cast<int>(e.source().begin.line),
                      fmt::format("TOML syntax error: {}", e.description()));

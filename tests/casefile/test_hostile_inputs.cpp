@@ -225,3 +225,17 @@ TEST(Issue13, DesignBoundsMustBeFiniteAfterScaling) {
   expect_refused("jmax", paper_with("J_A_per_mm2_max = 6.5", "J_A_per_mm2_max = 1e308"), "J_A_per_mm2_max");
   expect_refused("lmax", paper_with("l_m_mm_max = 900", "l_m_mm_max = 1e300"), "l_m_mm_max");
 }
+
+// Found by tests/fuzz/fuzz_case: a non-ASCII character outside a string (here U+00C8 in a key)
+// reached __builtin_unreachable() in toml++ 3.3's character tables (undefined behaviour). TOML 1.0
+// allows such characters only in strings and comments: refused with the line; in strings,
+// comments and as a byte-order mark they stay allowed.
+TEST(Issue13, NonAsciiOutsideStringsIsRefusedWithItsLine) {
+  const common::InputError e =
+      test::expect_case_error("non_ascii_key.toml", paper_with("x1_mm = 6 ", "x\xC3\x88_mm = 6 "));
+  EXPECT_GT(e.line(), 0);
+  EXPECT_NE(std::string(e.what()).find("non-ASCII"), std::string::npos) << e.what();
+  const std::string ok = "\xEF\xBB\xBF# Entwurf f\xC3\xBCr die Pr\xC3\xBC" "fung\n" +
+                         paper_with("name = \"paper_cvca\"", "name = \"paper_cvca_\xC3\xA9t\xC3\xA9\"");
+  EXPECT_NO_THROW(casefile::load_case(test::write_case("non_ascii_ok.toml", ok)));
+}
