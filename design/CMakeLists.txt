@@ -8,5 +8,6 @@ vca_add_module(design
           src/circuit.cpp src/cvca_problem.cpp src/cvca_front.cpp src/paper_check.cpp
           src/front_polish.cpp src/candidate.cpp src/candidate_geometry.cpp src/optimize.cpp
           src/pareto_csv.cpp src/verify.cpp src/verify_report.cpp
+          src/model_correction.cpp src/stator_sizing.cpp src/space_mapping.cpp src/refine.cpp
   PUBLIC_DEPS vca::mesh vca::postproc
   PRIVATE_DEPS vca::plot NLopt::nlopt nlohmann_json::nlohmann_json)

@@ -46,6 +46,7 @@
 #include "mesh_report.hpp"
 #include "render_stage.hpp"
 #include "solve_report.hpp"
+#include "refine_stage.hpp"
 #include "verify_stage.hpp"
 
 namespace vca::app {
@@ -304,6 +305,22 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
                v.pass ? "" : " - " + v.details.front());
     summary["verify_case"] = nlohmann::ordered_json::parse(design::candidate_json_text(vr.candidates.front(), v));
     summary["verify_case"]["wall_s"] = seconds_since(t1);
+  }
+
+  // [7b] Opt-in ([refine] stage_in_run = true): `vca refine` of the case's own design into
+  // refine/ (about a minute on the paper case; without the key run.json and the wall time do not
+  // change).
+  if (c.refine && c.refine->stage_in_run && c.model.cvca) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const design::RefineResult r = run_refine_stage(c, "case", out, "refine/");
+    fmt::print("[refine]   final design {} ({} FEA evaluations)\n", r.final_verdict.pass ? "PASS" : "FAIL",
+               r.fea_evaluations);
+    summary["refine"] = {{"files", {"refine/refine.json", "refine/cvca.toml", "refine/refine_history.png",
+                                    "refine/refine_front.png"}},
+                         {"verdict", r.final_verdict.pass ? "PASS" : "FAIL"},
+                         {"F_min_N", r.final_verdict.F_min},
+                         {"fea_evaluations", r.fea_evaluations},
+                         {"wall_s", seconds_since(t1)}};
   }
 
   // [8] report.html from the staged files (run.json first, so that it has every stage), then

@@ -28,6 +28,8 @@ RenderSettings read_render(const toml::table& root, const std::string& file);
 design::DesignSettings read_design(const toml::table& root, const std::string& file,
                                    const std::map<std::string, mesh::MaterialSpec>& materials,
                                    const mesh::CvcaParams* cvca);
+/// [refine] (absent: every default).
+design::RefineOptions read_refine(const toml::table& root, const std::string& file);
 /// [dynamics] (absent: the paper's defaults). The coil diameter comes from @p cvca (2 x outer
 /// coil radius) if given, else from dynamics.thermal.coil_diameter_mm. Relative paths are resolved
 /// against the case file's folder.

@@ -155,7 +155,9 @@ RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   }
   rd.at_design_J = forward_circuit(s.spec, s.line, geo);
   const double k = 2.0 * pi * (geo.r + 0.5 * geo.g) * geo.l * (geo.g - s.spec.c) * rd.at_design_J.B_g;
-  rd.J_required = s.spec.F / k;
+  // With a space-mapping correction (T5.42) the circuit must give F_N / k_F(l/g).
+  const double F_asked = s.correction.identity() ? s.spec.F : s.spec.F / s.correction.force_factor(geo.l, geo.g);
+  rd.J_required = F_asked / k;
   if (s.round_to_mm) {
     const double step = 0.1 * common::units::A_per_mm2;
     rd.J_required = std::ceil(rd.J_required / step - 1e-9) * step;
@@ -168,6 +170,9 @@ RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   rd.feasible = J_ok && P_ok;
   if (!J_ok) rd.note += fmt::format("J_required = {:.3f} A/mm^2 exceeds J_max. ", rd.J_required / common::units::A_per_mm2);
   if (!P_ok) rd.note += fmt::format("P = {:.2f} W exceeds P_max. ", rd.at_required_J.P);
+  if (s.correction.q_min > 0 && geo.l < s.correction.q_min * geo.g * (1 - 1e-12))
+    rd.note += fmt::format("l = {:.3g} mm < {:.3g} g = {:.3g} mm after rounding: outside the circuit's validity (T5.43). ",
+                           geo.l / mm, s.correction.q_min, s.correction.q_min * geo.g / mm);
   if (rd.at_design_J.B_g > s.B_limit)
     rd.note += fmt::format("Forward B_g = {:.2f} T exceeds the iron limit {:.2f} T (the pole side saturates). ",
                            rd.at_design_J.B_g, s.B_limit);

@@ -34,7 +34,7 @@ constexpr std::size_t analytic_samples = 20000;
 OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observer) {
   OptimizeResult res;
   res.settings = s;
-  const CvcaProblem problem(s.spec, s.bounds, s.limits);
+  const CvcaProblem problem(s.spec, s.bounds, s.limits, s.correction);
   const auto t0 = std::chrono::steady_clock::now();
   res.nsga = run_nsga2(problem, s.nsga, observer);
 
@@ -79,7 +79,7 @@ OptimizeResult run_optimize(const DesignSettings& s, const Nsga2Observer& observ
   for (std::size_t i : idx) {
     const DesignVariables v = apply_family_rule(s, CvcaProblem::variables(&fx[i * 4]));
     ParetoRow row;
-    row.design = evaluate_circuit(s.spec, v);
+    row.design = evaluate_circuit(corrected_spec(s.spec, s.correction, v), v);
     row.stator = size_stator(s, geometry_of(row.design), stator_flux(s, row.design.r_m, s.spec.B_m), false);
     res.front.push_back(row);
     f.insert(f.end(), {row.design.r, row.design.g, row.design.r_m});

@@ -10,3 +10,8 @@ vca_add_gtest(test_design
 
 # vca verify (issue 12): FEA screening sweeps of constructed candidates (~10 s): label case.
 vca_add_gtest(test_verify SOURCES test_verify.cpp DEPS vca::design vca::casefile LABEL case)
+
+# vca refine (issue 17): space mapping with a stand-in fine model, the correction, the iron volume.
+vca_add_gtest(test_refine SOURCES test_refine.cpp DEPS vca::design vca::casefile)
+# Stator sizing by FEA on the paper design against a coarse grid (~1-2 min): label slow.
+vca_add_gtest(test_stator_sizing SOURCES test_stator_sizing.cpp DEPS vca::design vca::casefile LABEL slow)

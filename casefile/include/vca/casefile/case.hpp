@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <vca/design/refine.hpp>
 #include <vca/design/settings.hpp>
 #include <vca/design/verify.hpp>
 #include <vca/dynamics/params.hpp>
@@ -56,6 +57,7 @@ struct Case {
   RenderSettings render;                 ///< [render]
   std::optional<design::DesignSettings> design;      ///< [design], if the case has one
   std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
+  std::optional<design::RefineOptions> refine;       ///< [refine], if the case has one (`vca refine`)
 
   const std::string& name() const { return model.name; }
   double default_x() const { return model.default_x(); }
@@ -83,6 +85,9 @@ postproc::SweepPlotOptions sweep_plot_options(const Case& c);
 /// Verification options from the case: [solver], [postproc], its materials, [mesh] and
 /// [boundary] as written, the requirement F_N and P_max_W of design_settings(c).
 design::VerifyOptions verify_options(const Case& c);
+
+/// The [refine] options of @p c: its own section or every default (docs/case-format.md).
+design::RefineOptions refine_options(const Case& c);
 
 /// The built-in material library (cases/materials/library.toml, compiled in).
 std::map<std::string, mesh::MaterialSpec> material_library();

@@ -2,6 +2,7 @@
 // The paper's optimisation problem (section 2.2) as a MooProblem: variables (B_g, J, l_m, l) of
 // Table 1, objectives min (r, g, r_m) by (T5.14)-(T5.16), constraints g6-g8 by (T5.19).
 #include <vca/design/circuit.hpp>
+#include <vca/design/model_correction.hpp>
 #include <vca/design/nsga2.hpp>
 
 namespace vca::design {
@@ -25,10 +26,17 @@ struct ObjectiveLimits {
   double r = 50e-3, g = 50e-3, r_m = 50e-3;
 };
 
+/// The spec the circuit is evaluated with at @p v under @p c (T5.42): F = F_N / k_F(l/g), g from
+/// (T5.15); @p spec itself for the identity or an undefined v.
+CircuitSpec corrected_spec(const CircuitSpec& spec, const ModelCorrection& c, const DesignVariables& v);
+
 class CvcaProblem : public MooProblem {
  public:
-  CvcaProblem(const CircuitSpec& spec, const CvcaBounds& bounds, const ObjectiveLimits& limits = {})
-      : spec_(spec), bounds_(bounds), limits_(limits) {}
+  /// @p correction: the space-mapping correction (T5.41, T5.43); the identity (default) is the
+  /// paper's problem.
+  CvcaProblem(const CircuitSpec& spec, const CvcaBounds& bounds, const ObjectiveLimits& limits = {},
+              const ModelCorrection& correction = {})
+      : spec_(spec), bounds_(bounds), limits_(limits), correction_(correction) {}
   std::size_t n_var() const override { return 4; }
   std::size_t n_obj() const override { return 3; }
   std::vector<double> lower() const override;
@@ -39,7 +47,8 @@ class CvcaProblem : public MooProblem {
   /// g6 P/P_max - 1, g7 (r_m - r)/L0, g8 (c - g)/L0, the region of interest (f_k - f_k,max)/L0
   /// (T5.19, T5.19a); an undefined design (a variable <= 0, g <= c or r_m <= 0) gets its total
   /// violation in every entry.
-  std::size_t n_constraints() const override { return 6; }
+  /// With a correction whose q_min > 0, a 7th: the validity (q_min g - l)/L0 (T5.43).
+  std::size_t n_constraints() const override { return correction_.q_min > 0 ? 7 : 6; }
   double evaluate_constraints(const double* x, double* f, double* g) const override;
 
   /// x = (B_g [T], J [A/m^2], l_m [m], l [m]).
@@ -52,6 +61,7 @@ class CvcaProblem : public MooProblem {
   CircuitSpec spec_;
   CvcaBounds bounds_;
   ObjectiveLimits limits_;
+  ModelCorrection correction_;
 };
 
 }  // namespace vca::design

@@ -10,6 +10,7 @@
 #include <vca/design/circuit.hpp>
 #include <vca/design/cvca_problem.hpp>
 #include <vca/design/front_polish.hpp>
+#include <vca/design/model_correction.hpp>
 #include <vca/design/nsga2.hpp>
 #include <vca/mesh/cvca.hpp>
 #include <vca/mesh/material_spec.hpp>
@@ -61,6 +62,9 @@ struct DesignSettings {
   std::array<double, 3> select_near{15e-3, 5e-3, 15e-3};  ///< (r, g, r_m) [m]
   bool round_to_mm = true;        ///< manufacturing rounding of the selected design (paper, Table 3)
   FamilyRule family = FamilyRule::MinPower;
+  /// Space-mapping correction of the circuit (T5.41-T5.43), set by `vca refine`; the identity
+  /// (default, not a case key) is the paper's model.
+  ModelCorrection correction;
 };
 
 }  // namespace vca::design
