@@ -29,7 +29,7 @@ double in_range(TomlReader& r, const std::string& key, double fallback, double l
 }  // namespace
 
 // [refine]: space_mapping, stator_sizing, screening_positions, mapping_iterations, force_margin,
-// force_tolerance, l_over_g_min, stator_evaluations, saturation_margin, min_thickness_mm,
+// force_tolerance, l_over_g_min, l_m_over_s_min, reversal_raise, stator_evaluations, saturation_margin, min_thickness_mm,
 // max_thickness_mm, R_A_max_mm, stage_in_run.
 design::RefineOptions detail::read_refine(const toml::table& root, const std::string& file) {
   design::RefineOptions o;
@@ -46,6 +46,8 @@ design::RefineOptions detail::read_refine(const toml::table& root, const std::st
   o.mapping.force_margin = in_range(r, "force_margin", o.mapping.force_margin, 0, 1);
   o.mapping.force_tolerance = in_range(r, "force_tolerance", o.mapping.force_tolerance, 0, 1);
   o.mapping.q_min = in_range(r, "l_over_g_min", o.mapping.q_min, 0, 10, true);
+  o.mapping.m_min = in_range(r, "l_m_over_s_min", o.mapping.m_min, 0, 1, true);
+  o.mapping.reversal_raise = in_range(r, "reversal_raise", o.mapping.reversal_raise, 1, 10, true);
   o.stator.saturation_margin = in_range(r, "saturation_margin", o.stator.saturation_margin, 0, 1);
   o.stator.min_thickness = in_range(r, "min_thickness_mm", o.stator.min_thickness / mm, 0.1, 1000) * mm;
   o.stator.max_thickness = in_range(r, "max_thickness_mm", o.stator.max_thickness / mm, 0.1, 1000, true) * mm;

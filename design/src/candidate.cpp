@@ -173,6 +173,9 @@ RoundedDesign round_design(const DesignSettings& s, const CircuitDesign& d) {
   if (s.correction.q_min > 0 && geo.l < s.correction.q_min * geo.g * (1 - 1e-12))
     rd.note += fmt::format("l = {:.3g} mm < {:.3g} g = {:.3g} mm after rounding: outside the circuit's validity (T5.43). ",
                            geo.l / mm, s.correction.q_min, s.correction.q_min * geo.g / mm);
+  if (s.correction.m_min > 0 && geo.l_m < s.correction.m_min * s.spec.s * (1 - 1e-12))
+    rd.note += fmt::format("l_m = {:.3g} mm < {:.3g} s: outside the circuit's validity (T5.43). ", geo.l_m / mm,
+                           s.correction.m_min);
   if (rd.at_design_J.B_g > s.B_limit)
     rd.note += fmt::format("Forward B_g = {:.2f} T exceeds the iron limit {:.2f} T (the pole side saturates). ",
                            rd.at_design_J.B_g, s.B_limit);

@@ -25,12 +25,13 @@ double CvcaProblem::evaluate(const double* x, double* f) const {
 
 // (T5.42) With a correction, the circuit is asked for F_N / k_F(q), q = l/g with g = G/B_g
 // (T5.15) known before r: the FEA force is then k_F times the circuit's, i.e. F_N. The validity
-// constraint (T5.43) l >= q_min g joins the violation.
+// constraints (T5.43) l >= q_min g, l_m >= m_min s join the violation.
 double CvcaProblem::evaluate_constraints(const double* x, double* f, double* g) const {
   const DesignVariables var = variables(x);
   double validity = 0;
-  if (correction_.q_min > 0 && var.B_g > 0 && var.l_m > 0 && var.l > 0)
-    validity = (correction_.q_min * gap_from_ampere(spec_.H_m, var.l_m, var.B_g) - var.l) / constraint_length_scale;
+  if (correction_.has_validity() && var.B_g > 0 && var.l_m > 0 && var.l > 0)
+    validity = std::max((correction_.q_min * gap_from_ampere(spec_.H_m, var.l_m, var.B_g) - var.l),
+                        (correction_.m_min * spec_.s - var.l_m)) / constraint_length_scale;
   const CircuitDesign d = evaluate_circuit(corrected_spec(spec_, correction_, var), var);
   f[0] = d.r;
   f[1] = d.g;
@@ -50,7 +51,7 @@ double CvcaProblem::evaluate_constraints(const double* x, double* f, double* g) 
   g[3] = (d.r - limits_.r) / L0;
   g[4] = (d.g - limits_.g) / L0;
   g[5] = (d.r_m - limits_.r_m) / L0;
-  if (correction_.q_min > 0) g[6] = validity;
+  if (correction_.has_validity()) g[6] = validity;
   return v;
 }
 

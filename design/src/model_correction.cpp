@@ -25,26 +25,26 @@ void fit_line(const std::vector<double>& t, const std::vector<double>& y, double
 }  // namespace
 
 double ModelCorrection::force_factor(double l, double g) const {
-  if (a1 == 0) return std::max(a0, k_floor);
-  return std::max(a0 + a1 * std::log(l / g), k_floor);
+  return std::clamp(a1 == 0 ? a0 : a0 + a1 * std::log(l / g), k_floor, k_ceiling);
 }
 
 double ModelCorrection::gap_factor(double l, double g) const {
   return b1 == 0 ? b0 : b0 + b1 * std::log(l / g);
 }
 
-ModelCorrection fit_correction(const std::vector<CorrectionSample>& samples, double q_min) {
+ModelCorrection fit_correction(const std::vector<CorrectionSample>& samples, double q_min, double m_min) {
   if (samples.empty()) throw std::invalid_argument("fit_correction: no samples");
   ModelCorrection c;
   c.q_min = q_min;
+  c.m_min = m_min;
   std::vector<double> t, y, tb, yb;
   for (const auto& s : samples) {
-    if (!(s.l > 0 && s.g > 0) || !std::isfinite(s.k_F)) continue;
+    if (!(s.l > 0 && s.g > 0) || !(std::isfinite(s.k_F) && s.k_F > 0)) continue;
     t.push_back(std::log(s.l / s.g));
     y.push_back(s.k_F);
     if (std::isfinite(s.k_B)) tb.push_back(t.back()), yb.push_back(s.k_B);
   }
-  if (t.empty()) throw std::invalid_argument("fit_correction: no sample with finite k_F and l, g > 0");
+  if (t.empty()) throw std::invalid_argument("fit_correction: no sample with k_F > 0 and l, g > 0");
   fit_line(t, y, c.a0, c.a1);
   if (!tb.empty()) fit_line(tb, yb, c.b0, c.b1);
   return c;

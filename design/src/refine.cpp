@@ -31,7 +31,7 @@ json num(double v) { return std::isfinite(v) ? json(v) : json(); }
 
 json correction_json(const ModelCorrection& c) {
   return {{"form", "k_F = a0 + a1 ln(l/g), k_B = b0 + b1 ln(l/g) (T5.41)"},
-          {"a0", c.a0}, {"a1", c.a1}, {"b0", c.b0}, {"b1", c.b1}, {"l_over_g_min", c.q_min}};
+          {"a0", c.a0}, {"a1", c.a1}, {"b0", c.b0}, {"b1", c.b1}, {"l_over_g_min", c.q_min}, {"l_m_over_s_min", c.m_min}};
 }
 
 // One design of the history: its [cvca] variables, stator, the FEA verdict's numbers, P, V_iron.
@@ -102,6 +102,8 @@ std::string refine_json_text(const RefineResult& r, const RefineOptions& o, cons
                    {"force_margin", o.mapping.force_margin},
                    {"force_tolerance", o.mapping.force_tolerance},
                    {"l_over_g_min", o.mapping.q_min},
+                   {"l_m_over_s_min", o.mapping.m_min},
+                   {"reversal_raise", o.mapping.reversal_raise},
                    {"stator_evaluations", o.stator.max_evaluations},
                    {"saturation_margin", o.stator.saturation_margin},
                    {"min_thickness_mm", o.stator.min_thickness / mm},
@@ -129,8 +131,10 @@ std::string refine_json_text(const RefineResult& r, const RefineOptions& o, cons
   if (r.mapping) {
     json its = json::array();
     for (const auto& it : r.mapping->iterations) {
-      if (it.iteration > 0) entry("space_mapping", it.iteration, &it.correction, it.candidate, it.verdict);
+      if (it.iteration > 0) entry(it.route == "redesign" ? "space_mapping_redesign" : "space_mapping_current",
+                                  it.iteration, &it.correction, it.candidate, it.verdict);
       its.push_back({{"iteration", it.iteration},
+                     {"route", it.route},
                      {"correction", correction_json(it.correction)},
                      {"l_over_g", it.q},
                      {"k_F_predicted", it.k_F_predicted},
@@ -147,7 +151,9 @@ std::string refine_json_text(const RefineResult& r, const RefineOptions& o, cons
     j["space_mapping"] = {{"converged", r.mapping->converged},
                           {"reason", r.mapping->reason},
                           {"fea_evaluations", r.mapping->fea_evaluations},
-                          {"chosen_iteration", r.mapping->best},
+                          {"chosen", r.mapping->best},
+                          {"chosen_route", r.mapping->iterations[r.mapping->best].route},
+                          {"last_redesign_failure", r.mapping->last_redesign_failure},
                           {"correction", correction_json(r.mapping->correction)},
                           {"iterations", its}};
   } else {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -38,7 +39,7 @@ void measure(const DesignSettings& s, SpaceMappingIteration& it) {
 std::vector<CorrectionSample> correction_samples(const std::vector<SpaceMappingIteration>& its) {
   std::vector<CorrectionSample> out;
   for (const auto& it : its)
-    if (std::isfinite(it.k_F_measured))
+    if (std::isfinite(it.k_F_measured) && it.k_F_measured > 0)
       out.push_back({it.candidate.geometry.cvca.l, it.candidate.geometry.cvca.g, it.k_F_measured, it.k_B_measured});
   return out;
 }
@@ -54,9 +55,11 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
     throw common::InputError(s.file, "refine.mapping_iterations", 0,
                              fmt::format("{} iterations: give 1..50 (each is an NSGA-II run and an FEA check)", o.max_iterations));
   if (!(o.force_margin >= 0 && o.force_margin < 1) || !(o.force_tolerance >= 0 && o.force_tolerance < 1) ||
-      !(o.q_min >= 0 && o.q_min <= 10))
+      !(o.q_min >= 0 && o.q_min <= 10) || !(o.m_min >= 0 && o.m_min <= 1) ||
+      !(o.reversal_raise >= 1 && o.reversal_raise <= 10))
     throw common::InputError(s.file, "refine", 0,
-                             "force_margin and force_tolerance must lie in [0, 1), l_over_g_min in [0, 10]");
+                             "force_margin and force_tolerance must lie in [0, 1), l_over_g_min in [0, 10], l_m_over_s_min in "
+                             "[0, 1], reversal_raise in [1, 10]");
   const double F_N = s.spec.F;
   const double F_ok = F_N * (1 - o.force_tolerance);
   SpaceMappingResult res;
@@ -72,57 +75,109 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
     res.reason = fmt::format("the start meets the force: F_min = {:.2f} N >= {:.4g} N", start_verdict.F_min, F_ok);
     return res;
   }
+  // (T5.43) The validity bound, raised above every design whose force reversed.
+  const double q_min = o.q_min;
+  double m_min = o.m_min;
+  auto raise_validity = [&](const SpaceMappingIteration& it) {
+    const auto& p = it.candidate.geometry.cvca;
+    if (std::isfinite(it.k_F_measured) && it.k_F_measured <= 0)
+      m_min = std::min(1.0, std::max(m_min, o.reversal_raise * p.l_m / p.s));
+  };
+  raise_validity(res.iterations.front());
   for (std::size_t k = 1; k <= o.max_iterations; ++k) {
     const std::vector<CorrectionSample> samples = correction_samples(res.iterations);
     if (samples.empty()) {
-      res.reason = "no verified design to fit the correction to (every FEA failed)";
+      res.reason = "no verified design with a positive force to fit the correction to (the FEA failed or the force "
+                   "reversed everywhere)";
       break;
     }
-    res.correction = fit_correction(samples, o.q_min);
+    res.correction = fit_correction(samples, q_min, m_min);
     DesignSettings sk = s;
     sk.correction = res.correction;
     sk.spec.F = F_N * (1 + o.force_margin);
     sk.family = FamilyRule::None;
-    OptimizeResult opt;
+    std::vector<SpaceMappingIteration> its;
+    // Route "redesign": NSGA-II on the corrected circuit, its knee rounded (T5.33).
+    std::string no_redesign;
     try {
-      opt = run_optimize(sk);
+      const OptimizeResult opt = run_optimize(sk);
+      SpaceMappingIteration it;
+      it.route = "redesign";
+      for (const auto& row : opt.front) it.front.push_back({row.design.r, row.design.g, row.design.r_m});
+      CandidateTemplate tmpl = candidate_template(sk);
+      if (sk.round_to_mm) tmpl.stator_grid = common::units::mm;
+      it.candidate.geometry = candidate_geometry(sk, tmpl, opt.rounded.geo);
+      it.note = opt.rounded.note;
+      its.push_back(std::move(it));
     } catch (const common::SolverError& e) {
-      res.reason = fmt::format("iteration {}: the corrected circuit has no feasible design ({})", k, e.what());
-      break;
+      no_redesign = fmt::format("the corrected circuit has no feasible design ({})", e.what());
     }
-    SpaceMappingIteration it;
-    it.iteration = k;
-    it.correction = res.correction;
-    for (const auto& row : opt.front) it.front.push_back({row.design.r, row.design.g, row.design.r_m});
-    CandidateTemplate tmpl = candidate_template(sk);
-    if (sk.round_to_mm) tmpl.stator_grid = common::units::mm;
-    it.candidate.index = k;
-    it.candidate.label = fmt::format("refine {}", k);
-    it.candidate.selected = true;
-    it.candidate.geometry = candidate_geometry(sk, tmpl, opt.rounded.geo);
-    it.note = opt.rounded.note;
-    it.verdict = fine(s, {it.candidate}).front();
-    ++res.fea_evaluations;
-    measure(s, it);
-    common::log::info("space mapping {}: k_F = {:.4f} + {:.4f} ln(l/g); l/g = {:.3f}, predicted {:.4f}, measured {:.4f}; "
-                      "F_min = {:.2f} N", k, res.correction.a0, res.correction.a1, it.q, it.k_F_predicted,
-                      it.k_F_measured, it.verdict.F_min);
-    const bool ok = passes_force(it.verdict);
-    res.iterations.push_back(std::move(it));
-    if (ok) {
+    // Route "current": the start's geometry with J re-solved on the corrected circuit (the
+    // circuit's F is linear in J): J = J_0 F_N (1 + margin) / (k_F(q_0) F_circuit,0), rounded up
+    // to 0.1 A/mm^2 with round_to_mm; judged by the FEA like any design (P, saturation).
+    {
+      const SpaceMappingIteration& s0 = res.iterations.front();
+      const mesh::CvcaParams& p0 = s0.candidate.geometry.cvca;
+      const double J0 = circuit_geometry(p0).J;
+      double J = J0 * sk.spec.F / (res.correction.force_factor(p0.l, p0.g) * s0.F_circuit);
+      if (s.round_to_mm) J = std::ceil(J / (0.1 * common::units::A_per_mm2) - 1e-9) * (0.1 * common::units::A_per_mm2);
+      if (std::isfinite(J) && J > 0) {
+        SpaceMappingIteration it;
+        it.route = "current";
+        it.candidate = s0.candidate;
+        it.candidate.geometry.cvca.J = J;
+        it.candidate.geometry.cvca.current_given = false;
+        it.candidate.geometry.cvca.I = 0;
+        if (J > s.bounds.J.hi * (1 + 1e-12))
+          it.note = fmt::format("J = {:.2f} A/mm^2 is above [design] J_A_per_mm2_max = {:.2f} (Table 1's range of "
+                                "the optimisation; the FEA judges P). ", J / common::units::A_per_mm2,
+                                s.bounds.J.hi / common::units::A_per_mm2);
+        its.push_back(std::move(it));
+      }
+    }
+    std::vector<VerifyCandidate> cands;
+    for (auto& it : its) {
+      it.iteration = k;
+      it.correction = res.correction;
+      it.candidate.index = k;
+      it.candidate.label = fmt::format("refine {} ({})", k, it.route);
+      it.candidate.selected = true;
+      cands.push_back(it.candidate);
+    }
+    const std::vector<CandidateVerdict> vs = fine(s, cands);
+    res.fea_evaluations += cands.size();
+    std::optional<std::size_t> passing;
+    for (std::size_t i = 0; i < its.size(); ++i) {
+      its[i].verdict = vs[i];
+      measure(s, its[i]);
+      common::log::info("space mapping {} ({}): k_F = {:.4f} + {:.4f} ln(l/g); l/g = {:.3f}, predicted {:.4f}, "
+                        "measured {:.4f}; F_min = {:.2f} N", k, its[i].route, res.correction.a0, res.correction.a1,
+                        its[i].q, its[i].k_F_predicted, its[i].k_F_measured, its[i].verdict.F_min);
+      raise_validity(its[i]);
+      if (!passing && passes_force(vs[i])) passing = res.iterations.size() + i;
+    }
+    for (auto& it : its) res.iterations.push_back(std::move(it));
+    if (passing) {
       res.converged = true;
-      res.reason = fmt::format("iteration {}: F_min = {:.2f} N >= {:.4g} N over the stroke", k,
-                               res.iterations.back().verdict.F_min, F_ok);
+      res.best = *passing;
+      res.reason = fmt::format("iteration {} ({}): F_min = {:.2f} N >= {:.4g} N over the stroke", k,
+                               res.iterations[*passing].route, res.iterations[*passing].verdict.F_min, F_ok);
+      if (!no_redesign.empty()) res.reason += "; redesign: " + no_redesign;
       break;
     }
+    if (cands.empty()) {
+      res.reason = fmt::format("iteration {}: {}; the start's J cannot be re-solved", k, no_redesign);
+      break;
+    }
+    if (!no_redesign.empty()) res.last_redesign_failure = fmt::format("iteration {}: {}", k, no_redesign);
   }
   if (!res.converged && res.reason.empty())
     res.reason = fmt::format("not converged in {} iterations: the best F_min is below {:.4g} N", o.max_iterations, F_ok);
   // The fit of all samples, the last included (reported).
   const auto samples = correction_samples(res.iterations);
-  if (!samples.empty()) res.correction = fit_correction(samples, o.q_min);
-  res.best = res.iterations.size() - 1;
+  if (!samples.empty()) res.correction = fit_correction(samples, q_min, m_min);
   if (!res.converged) {
+    res.best = res.iterations.size() - 1;
     double best_F = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < res.iterations.size(); ++i) {
       const double F = res.iterations[i].verdict.F_min;

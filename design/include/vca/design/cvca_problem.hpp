@@ -47,8 +47,8 @@ class CvcaProblem : public MooProblem {
   /// g6 P/P_max - 1, g7 (r_m - r)/L0, g8 (c - g)/L0, the region of interest (f_k - f_k,max)/L0
   /// (T5.19, T5.19a); an undefined design (a variable <= 0, g <= c or r_m <= 0) gets its total
   /// violation in every entry.
-  /// With a correction whose q_min > 0, a 7th: the validity (q_min g - l)/L0 (T5.43).
-  std::size_t n_constraints() const override { return correction_.q_min > 0 ? 7 : 6; }
+  /// With a validity constraint (T5.43), a 7th: max((q_min g - l)/L0, (m_min s - l_m)/L0).
+  std::size_t n_constraints() const override { return correction_.has_validity() ? 7 : 6; }
   double evaluate_constraints(const double* x, double* f, double* g) const override;
 
   /// x = (B_g [T], J [A/m^2], l_m [m], l [m]).

@@ -14,8 +14,10 @@
 // result of the uncorrected model bit for bit.
 //
 // Validity (T5.43): the circuit assumes that the gap flux crosses a band of height l at one
-// density B_g; fringing spreads it over about g beyond each pole face, so the assumption needs
-// l large against g. l >= q_min g is added as a constraint when q_min > 0.
+// density B_g (fringing spreads it over about g beyond each pole face: l >= q_min g), and it has
+// no reluctance force (1/2) I^2 dL/dx: the coil of length l + s must travel beside the magnet
+// (mu_r ~ 1), not beside a long iron yoke, or L(x) and with it the force change along the stroke
+// (l_m >= m_min s). Both are constraints when positive.
 #include <cstddef>
 #include <vector>
 
@@ -26,10 +28,15 @@ struct ModelCorrection {
   double b0 = 1, b1 = 0;  ///< k_B(q) = b0 + b1 ln q (reported)
   /// Validity of the circuit (T5.43): l >= q_min g; 0 = no constraint.
   double q_min = 0;
-  /// k_F is not taken below this (a fit extrapolated into force reversal would ask for an
-  /// infinite or negative force).
-  double k_floor = 0.05;
-  bool identity() const { return a0 == 1 && a1 == 0 && q_min == 0; }
+  /// Validity of the circuit (T5.43): l_m >= m_min s (the magnet beside the coil's travel, not a
+  /// long iron yoke: the circuit has no reluctance force); 0 = no constraint.
+  double m_min = 0;
+  bool has_validity() const { return q_min > 0 || m_min > 0; }
+  /// k_F is kept in [k_floor, k_ceiling]: a fit extrapolated towards force reversal would ask
+  /// the circuit for an unbounded force, and the ideal circuit (no leakage, (T5.4) at the gap's
+  /// mean radius, theory 5.3 item 5) overestimates the force, so k_F > 1 is an extrapolation.
+  double k_floor = 0.2, k_ceiling = 1.0;
+  bool identity() const { return a0 == 1 && a1 == 0 && !has_validity(); }
   /// k_F at l, g [m], clamped to >= k_floor.
   double force_factor(double l, double g) const;
   double gap_factor(double l, double g) const;
@@ -42,11 +49,13 @@ struct CorrectionSample {
   double k_B = 0;        ///< B_g,FEA / B_g,circuit (NaN when not measured)
 };
 
-/// (T5.42) Fit (T5.41) to @p samples (at least one): the slope a1 by least squares over all
+/// (T5.42) Fit (T5.41) to the samples with k_F > 0 (a design whose force reverses is outside the
+/// circuit's validity, T5.43, and raises q_min instead; at least one positive sample): the slope a1 by least squares over all
 /// samples (0 when their ln q spread is below 0.05: one ratio cannot give a slope), then a0 so
 /// that the fit passes through the LAST sample exactly (the design being refined: zeroth-order
 /// output space mapping, so a design that does not move is corrected to its measured factor).
-/// b0, b1 likewise from the samples with a finite k_B. @p q_min is copied.
-ModelCorrection fit_correction(const std::vector<CorrectionSample>& samples, double q_min);
+/// b0, b1 likewise from the samples with a finite k_B. @p q_min is copied. std::invalid_argument
+/// when no sample has k_F > 0.
+ModelCorrection fit_correction(const std::vector<CorrectionSample>& samples, double q_min, double m_min = 0);
 
 }  // namespace vca::design

@@ -5,13 +5,19 @@
 // design meets the requirement over the whole stroke:
 //
 //   iteration 0   the start design, verified by the fine model -> sample (q_0, k_F,0)
-//   iteration k   fit (T5.42) to the samples 0..k-1; NSGA-II on the corrected circuit asked for
-//                 F_N (1 + force_margin), with the validity constraint l >= q_min g (T5.43) and
-//                 the optimiser's B_g kept (the correction depends on l, so the family of 5.5 is
-//                 no longer degenerate); the knee, rounded (T5.33, J re-solved on the corrected
-//                 circuit), stator by the flux rule (T5.30); verified -> sample k.
-//   stop          min_x F_FEA >= F_N (1 - force_tolerance) (converged), max_iterations, or no
-//                 feasible design of the corrected circuit (reason reported).
+//   iteration k   fit (T5.42) to the samples so far; two designs, verified together:
+//                 "redesign": NSGA-II on the corrected circuit asked for F_N (1 + force_margin),
+//                 with the validity constraints (T5.43) and the optimiser's B_g kept (the
+//                 correction depends on l, so the family of 5.5 is no longer degenerate); the
+//                 knee, rounded (T5.33, J re-solved on the corrected circuit), stator by the
+//                 flux rule (T5.30);
+//                 "current": the start's geometry with J re-solved on the corrected circuit;
+//                 both are samples of the next fit (the "current" one last: the fit passes
+//                 through it).
+//                 A design whose FEA force reverses (k_F <= 0) is left out of the fit and raises
+//                 m_min to reversal_raise x its l_m/s (T5.43).
+//   stop          a design with min_x F_FEA >= F_N (1 - force_tolerance) (converged; the redesign
+//                 preferred), or max_iterations (reason reported).
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -29,7 +35,12 @@ struct SpaceMappingOptions {
   std::size_t max_iterations = 5;  ///< corrected designs verified (1..50), the start not counted
   double force_margin = 0.02;      ///< the corrected circuit is asked for F_N (1 + force_margin)
   double force_tolerance = 0;      ///< converged when min_x F_FEA >= F_N (1 - force_tolerance)
-  double q_min = 0.5;              ///< validity l >= q_min g (T5.43); 0 = none
+  double q_min = 0;                ///< validity l >= q_min g (T5.43); 0 = none
+  double m_min = 0.5;              ///< validity l_m >= m_min s (T5.43); 0 = none
+  /// A verified design whose force reverses (k_F <= 0) raises m_min to this multiple of its
+  /// l_m/s (T5.43: the reversal is the reluctance force of a coil beside iron; the circuit is not
+  /// valid there, and the fit leaves it out).
+  double reversal_raise = 1.25;
 };
 
 /// The fine model: verdicts of candidates (the FEA screening, verify_candidates, or a stand-in
@@ -39,6 +50,7 @@ using FineModel =
 
 struct SpaceMappingIteration {
   std::size_t iteration = 0;        ///< 0 = the start
+  std::string route = "start";      ///< start | redesign (NSGA-II on the corrected circuit) | current (start geometry, J re-solved)
   ModelCorrection correction;       ///< the correction this design was made with (identity at 0)
   VerifyCandidate candidate;
   CandidateVerdict verdict;
@@ -57,6 +69,7 @@ struct SpaceMappingResult {
   ModelCorrection correction;        ///< fitted to all samples (the last fit)
   bool converged = false;
   std::string reason;                ///< why it stopped, in words
+  std::string last_redesign_failure; ///< the last iteration whose corrected circuit had no feasible design
   std::size_t fea_evaluations = 0;   ///< fine-model calls, the start included
   std::size_t best = 0;              ///< the converged iteration, else the one with the largest F_min
 };
