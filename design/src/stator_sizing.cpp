@@ -148,11 +148,11 @@ StatorSizingResult size_stator_by_fea(const DesignSettings& s, const VerifyCandi
     throw common::InputError(file, "refine.stator_evaluations", 0,
                              fmt::format("{} FEA evaluations: give 1..500 (each is a screening sweep)", o.max_evaluations));
   if (!(o.grid > 0) || !(o.min_thickness > 0) || !(o.max_thickness > o.min_thickness) || !(o.initial_step > 0) ||
-      !(o.xtol > 0) || !(o.saturation_margin >= 0) || !(o.saturation_margin < o.screening.post.sat_threshold) ||
+      !(o.xtol > 0) || !(o.force_slack >= 0 && o.force_slack < 1) || !(o.saturation_margin >= 0) || !(o.saturation_margin < o.screening.post.sat_threshold) ||
       !(o.R_A_max >= 0))
     throw common::InputError(file, "refine", 0,
-                             "stator sizing needs grid, min_thickness < max_thickness, initial_step, xtol > 0, R_A_max >= 0 "
-                             "and 0 <= saturation_margin < sat_threshold");
+                             "stator sizing needs grid, min_thickness < max_thickness, initial_step, xtol > 0, R_A_max >= 0, "
+                             "0 <= force_slack < 1 and 0 <= saturation_margin < sat_threshold");
   const mesh::CvcaParams& p0 = start.geometry.cvca;
   Loop L;
   L.s = &s;
@@ -169,7 +169,7 @@ StatorSizingResult size_stator_by_fea(const DesignSettings& s, const VerifyCandi
   VerifyCandidate snapped;
   res.start_verdict = L.verdict(L.key_of(x0_mm), snapped);
   res.F_floor = std::isfinite(res.start_verdict.F_min) && res.start_verdict.F_min < o.screening.F_required
-                    ? std::max(res.start_verdict.F_min, 1e-3)
+                    ? std::max(res.start_verdict.F_min * (1 - o.force_slack), 1e-3)
                     : o.screening.F_required;
   L.F_floor = res.F_floor;
 

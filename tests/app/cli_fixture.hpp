@@ -46,9 +46,11 @@ inline std::string source(const std::string& rel) { return std::string(VCA_SOURC
 /// Nothing of a failed run may be left: neither the directory nor a staging directory beside it.
 inline void expect_no_output(const std::filesystem::path& dir) {
   EXPECT_FALSE(std::filesystem::exists(dir)) << dir;
+  std::string staging = ".";  // appended, not an operator+ chain (GCC 12's false -Wrestrict)
+  staging += dir.filename().string();
+  staging += ".staging";
   for (const auto& e : std::filesystem::directory_iterator(dir.parent_path()))
-    EXPECT_EQ(e.path().filename().string().find("." + dir.filename().string() + ".staging"), std::string::npos)
-        << e.path();
+    EXPECT_EQ(e.path().filename().string().find(staging), std::string::npos) << e.path();
 }
 
 }  // namespace vca::test

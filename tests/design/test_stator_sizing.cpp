@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <limits>
 
 #include <fmt/format.h>
@@ -53,8 +54,8 @@ TEST(StatorSizing, PaperDesignLeastIronWithoutSaturationBeatsTheCoarseGrid) {
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const bool ok = vs[k].status == "ok" && vs[k].sat_fraction_max <= o.screening.post.sat_threshold - o.saturation_margin &&
                     vs[k].F_min >= r.F_floor;
-    table += fmt::format("x1 {:.0f} x2 {:.0f}: f {:.4f} F_min {:.3f} V {:.0f} {}\n", grid[k].geometry.cvca.x1 * 1e3,
-                         grid[k].geometry.cvca.x2 * 1e3, vs[k].sat_fraction_max, vs[k].F_min,
+    table += fmt::format("x1 {:.0f} x2 {:.0f}: f {:.4f} ({}) F_min {:.3f} V {:.0f} {}\n", grid[k].geometry.cvca.x1 * 1e3,
+                         grid[k].geometry.cvca.x2 * 1e3, vs[k].sat_fraction_max, vs[k].sat_region, vs[k].F_min,
                          iron_volume(grid[k].geometry.cvca) * 1e9, ok ? "feasible" : "");
     if (ok) V_grid = std::min(V_grid, iron_volume(grid[k].geometry.cvca));
   }
@@ -65,5 +66,10 @@ TEST(StatorSizing, PaperDesignLeastIronWithoutSaturationBeatsTheCoarseGrid) {
                                                               r.V_best * 1e9, r.best.geometry.cvca.x1 * 1e3,
                                                               r.best.geometry.cvca.x2 * 1e3, r.best.geometry.cvca.x3 * 1e3);
   EXPECT_LT(r.V_best, r.V_start);
-  std::cout << table;
+  std::cout << table
+            << fmt::format("COBYLA: {:.0f} mm^3 at x = {:.3f}, {:.3f}, {:.3f} mm, f = {:.4f}, F_min = {:.3f} N, {} "
+                           "evaluations ({} FEA), {}\n",
+                           r.V_best * 1e9, r.best.geometry.cvca.x1 * 1e3, r.best.geometry.cvca.x2 * 1e3,
+                           r.best.geometry.cvca.x3 * 1e3, r.best_verdict.sat_fraction_max, r.best_verdict.F_min,
+                           r.iterations, r.fea_evaluations, r.stop_reason);
 }

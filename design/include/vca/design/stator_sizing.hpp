@@ -11,8 +11,10 @@
 //           (T3.16) with a margin: f_R the region's volume fraction above the knee, t the
 //           threshold; f_R <= t is exactly "not saturated";
 //   c_F   = (F_floor - min_x F_dir) / F_floor <= 0                 the force requirement:
-//           F_floor = F_N when the start meets it, else the start's own F_min (sizing must not
-//           cost force it does not have; the force itself is space mapping's job, 5.9);
+//           F_floor = F_N when the start meets it, else the start's own F_min (1 - force_slack)
+//           (sizing must not cost force it does not have; the force itself is space mapping's
+//           job, 5.9; the slack, 0.2 %, is the mesh noise of F between stators, without it the
+//           start's own force is a hair from infeasible for every other stator);
 // and the bounds x1, x2 in [min_thickness, max_thickness], x3 in [max(min_thickness, s - l_m),
 // max_thickness] (the coil must clear the plate), R_A <= R_A_max when given.
 //
@@ -43,6 +45,8 @@ struct StatorSizingOptions {
   /// Required distance below the saturation threshold, as a volume fraction (0.01: 1 % of the
   /// region's volume), so that the final check with the full verify settings also passes.
   double saturation_margin = 0.01;
+  /// Relative force the sizing may lose when the start misses F_N (F_floor = F_min,0 (1 - slack)).
+  double force_slack = 0.002;
   VerifyOptions screening;           ///< the FEA of each evaluation (positions, mesh, currents)
 };
 
