@@ -203,21 +203,23 @@ std::vector<unsigned char> refine_history_png(const RefineResult& r, const Desig
     p.title = "Space mapping: FEA force over the stroke";
     p.xlabel = "iteration";
     p.ylabel = "F_min [N]";
-    Series fea{"F_min by FEA", {}, {}, Color{31, 119, 180}, 2.5, Style::Line};
-    Series fea_pts{"", {}, {}, Color{31, 119, 180}, 5, Style::Disc};
-    Series pred{"F_min predicted (corrected circuit)", {}, {}, Color{255, 127, 14}, 5, Style::Square};
+    Series start{"start (FEA)", {0.0}, {r.start_verdict.F_min}, Color{60, 60, 60}, 6, Style::Disc};
+    Series redesign{"redesign: NSGA-II on the corrected circuit (FEA)", {}, {}, Color{31, 119, 180}, 6, Style::Disc};
+    Series current{"start geometry, J re-solved (FEA)", {}, {}, Color{44, 160, 44}, 6, Style::Square};
+    Series pred{"predicted by the corrected circuit", {}, {}, Color{255, 127, 14}, 6, Style::Cross};
+    Series fea_pts = start;  // the x extent
     if (r.mapping)
       for (const auto& it : r.mapping->iterations) {
+        if (it.iteration == 0) continue;
         const double k = static_cast<double>(it.iteration);
-        fea.x.push_back(k), fea.y.push_back(it.verdict.F_min);
-        fea_pts.x.push_back(k), fea_pts.y.push_back(it.verdict.F_min);
-        if (it.iteration > 0) pred.x.push_back(k), pred.y.push_back(it.k_F_predicted * it.F_circuit);
+        (it.route == "redesign" ? redesign : current).x.push_back(k);
+        (it.route == "redesign" ? redesign : current).y.push_back(it.verdict.F_min);
+        pred.x.push_back(k), pred.y.push_back(it.k_F_predicted * it.F_circuit);
+        fea_pts.x.push_back(k);
       }
-    else
-      fea_pts.x = {0.0}, fea_pts.y = {r.start_verdict.F_min};
     const double x_hi = std::max(1.0, fea_pts.x.empty() ? 1.0 : fea_pts.x.back());
     Series req{"requirement F_N", {0.0, x_hi}, {s.spec.F, s.spec.F}, Color{214, 39, 40}, 1.5, Style::Dashed};
-    p.series = {req, fea, fea_pts, pred};
+    p.series = {req, start, redesign, current, pred};
     p.legend = plot::LegendPlace::BottomRight;
     fig.panels.push_back(p);
   }

@@ -1,6 +1,7 @@
 // Space mapping of the analytic circuit (docs/theory.md 5.9, T5.41-T5.43).
 #include <vca/design/space_mapping.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -70,6 +71,14 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
   res.iterations.push_back(std::move(it0));
   res.fea_evaluations = 1;
   auto passes_force = [&](const CandidateVerdict& v) { return v.status != "failed" && v.F_min >= F_ok; };
+  // Accepted: the force met and nothing else failing but saturation (the stator sizing's job):
+  // a design over P_max, demagnetised or with a failed position is no answer.
+  auto accepted = [&](const CandidateVerdict& v) {
+    return passes_force(v) && v.status == "ok" &&
+           std::all_of(v.reasons.begin(), v.reasons.end(), [](const std::string& r) {
+             return r == "saturated" || r == "force_below_requirement";  // the latter within force_tolerance
+           });
+  };
   if (passes_force(start_verdict)) {
     res.converged = true;
     res.reason = fmt::format("the start meets the force: F_min = {:.2f} N >= {:.4g} N", start_verdict.F_min, F_ok);
@@ -84,6 +93,7 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
       m_min = std::min(1.0, std::max(m_min, o.reversal_raise * p.l_m / p.s));
   };
   raise_validity(res.iterations.front());
+  std::optional<std::size_t> redesign_pass, current_pass;  // first passing iteration of each route
   for (std::size_t k = 1; k <= o.max_iterations; ++k) {
     const std::vector<CorrectionSample> samples = correction_samples(res.iterations);
     if (samples.empty()) {
@@ -115,7 +125,7 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
     // Route "current": the start's geometry with J re-solved on the corrected circuit (the
     // circuit's F is linear in J): J = J_0 F_N (1 + margin) / (k_F(q_0) F_circuit,0), rounded up
     // to 0.1 A/mm^2 with round_to_mm; judged by the FEA like any design (P, saturation).
-    {
+    if (!current_pass) {
       const SpaceMappingIteration& s0 = res.iterations.front();
       const mesh::CvcaParams& p0 = s0.candidate.geometry.cvca;
       const double J0 = circuit_geometry(p0).J;
@@ -146,7 +156,6 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
     }
     const std::vector<CandidateVerdict> vs = fine(s, cands);
     res.fea_evaluations += cands.size();
-    std::optional<std::size_t> passing;
     for (std::size_t i = 0; i < its.size(); ++i) {
       its[i].verdict = vs[i];
       measure(s, its[i]);
@@ -154,22 +163,32 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
                         "measured {:.4f}; F_min = {:.2f} N", k, its[i].route, res.correction.a0, res.correction.a1,
                         its[i].q, its[i].k_F_predicted, its[i].k_F_measured, its[i].verdict.F_min);
       raise_validity(its[i]);
-      if (!passing && passes_force(vs[i])) passing = res.iterations.size() + i;
+      if (accepted(vs[i])) {
+        auto& slot = its[i].route == "redesign" ? redesign_pass : current_pass;
+        if (!slot) slot = res.iterations.size() + i;
+      }
     }
     for (auto& it : its) res.iterations.push_back(std::move(it));
-    if (passing) {
-      res.converged = true;
-      res.best = *passing;
-      res.reason = fmt::format("iteration {} ({}): F_min = {:.2f} N >= {:.4g} N over the stroke", k,
-                               res.iterations[*passing].route, res.iterations[*passing].verdict.F_min, F_ok);
-      if (!no_redesign.empty()) res.reason += "; redesign: " + no_redesign;
-      break;
-    }
+    if (!no_redesign.empty()) res.last_redesign_failure = fmt::format("iteration {}: {}", k, no_redesign);
+    if (redesign_pass) break;                       // the recommended (redesigned) design meets the force
+    if (current_pass && !no_redesign.empty()) break;  // nothing left to redesign
     if (cands.empty()) {
       res.reason = fmt::format("iteration {}: {}; the start's J cannot be re-solved", k, no_redesign);
       break;
     }
-    if (!no_redesign.empty()) res.last_redesign_failure = fmt::format("iteration {}: {}", k, no_redesign);
+  }
+  // Converged: the redesign preferred (the front's recommended design), else the start's geometry
+  // at its re-solved J.
+  if (const auto pass = redesign_pass ? redesign_pass : current_pass) {
+    res.converged = true;
+    res.best = *pass;
+    const auto& it = res.iterations[*pass];
+    res.reason = fmt::format("iteration {} ({}): F_min = {:.2f} N >= {:.4g} N over the stroke", it.iteration, it.route,
+                             it.verdict.F_min, F_ok);
+    if (!redesign_pass)
+      res.reason += res.last_redesign_failure.empty()
+                        ? fmt::format("; no redesign was accepted (force met, nothing but saturation failing) in {} iterations", res.iterations.back().iteration)
+                        : "; redesign: " + res.last_redesign_failure;
   }
   if (!res.converged && res.reason.empty())
     res.reason = fmt::format("not converged in {} iterations: the best F_min is below {:.4g} N", o.max_iterations, F_ok);

@@ -9,9 +9,9 @@ vca_add_gtest(test_design
   DEPS vca::design vca::casefile PkgConfig::STB nlohmann_json::nlohmann_json)
 
 # vca verify (issue 12): FEA screening sweeps of constructed candidates (~10 s): label case.
-vca_add_gtest(test_verify SOURCES test_verify.cpp DEPS vca::design vca::casefile LABEL case)
+vca_add_gtest(test_verify SOURCES test_verify.cpp DEPS vca::design vca::casefile vca::test_support LABEL case)
 
 # vca refine (issue 17): space mapping with a stand-in fine model, the correction, the iron volume.
-vca_add_gtest(test_refine SOURCES test_refine.cpp DEPS vca::design vca::casefile)
+vca_add_gtest(test_refine SOURCES test_refine.cpp DEPS vca::design vca::casefile vca::test_support)
 # Stator sizing by FEA on the paper design against a coarse grid (~1-2 min): label slow.
-vca_add_gtest(test_stator_sizing SOURCES test_stator_sizing.cpp DEPS vca::design vca::casefile LABEL slow)
+vca_add_gtest(test_stator_sizing SOURCES test_stator_sizing.cpp DEPS vca::design vca::casefile vca::test_support LABEL slow)

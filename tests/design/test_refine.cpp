@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include <vca/casefile/case.hpp>
+#include <vca/test_support/paper_case.hpp>
 #include <vca/design/candidate_geometry.hpp>
 #include <vca/design/cvca_problem.hpp>
 #include <vca/design/model_correction.hpp>
@@ -17,10 +18,7 @@ using namespace vca::design;
 
 namespace {
 
-const casefile::Case& paper() {
-  static const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  return c;
-}
+const casefile::Case& paper() { return test::paper_case(); }
 
 // A stand-in fine model: min_x F = k(l/g) x the circuit's force, B_g likewise (no FEA).
 FineModel off_by(double a0, double a1) {
@@ -49,6 +47,12 @@ DesignSettings fast_settings() {
   DesignSettings s = casefile::design_settings(paper());
   s.nsga.population = 200;  // the loop's logic, not the front's last digits
   return s;
+}
+
+// The loop from the paper's own design with the stand-in fine model.
+SpaceMappingResult map_paper_design(const DesignSettings& s, const SpaceMappingOptions& o, const FineModel& fine) {
+  const VerifyCandidate start = case_candidates(s, *paper().model.cvca).front();
+  return run_space_mapping(s, start, fine(s, {start}).front(), o, fine);
 }
 
 }  // namespace
@@ -105,11 +109,9 @@ TEST(ModelCorrection, CorrectedProblemAsksTheCircuitForFOverK) {
 // circuit times k, so the corrected circuit at F_N (1 + margin) gives F_N (1 + margin)).
 TEST(SpaceMapping, RecoversAKnownFactorAndMeetsTheForce) {
   const DesignSettings s = fast_settings();
-  const VerifyCandidate start = case_candidates(s, *paper().model.cvca).front();
-  const FineModel fine = off_by(0.8, 0.0);
   SpaceMappingOptions o;
   o.max_iterations = 4;
-  const SpaceMappingResult r = run_space_mapping(s, start, fine(s, {start}).front(), o, fine);
+  const SpaceMappingResult r = map_paper_design(s, o, off_by(0.8, 0.0));
   ASSERT_TRUE(r.converged) << r.reason;
   ASSERT_GE(r.iterations.size(), 2u);
   EXPECT_NEAR(r.correction.a0, 0.8, 1e-12);
@@ -126,13 +128,9 @@ TEST(SpaceMapping, RecoversAKnownFactorAndMeetsTheForce) {
 
 // A factor that depends on l/g: after two distinct ratios the fitted form is the true one.
 TEST(SpaceMapping, RecoversALogLinearFactor) {
-  const DesignSettings s = fast_settings();
-  const VerifyCandidate start = case_candidates(s, *paper().model.cvca).front();
-  const FineModel fine = off_by(0.75, 0.2);
   SpaceMappingOptions o;
   o.max_iterations = 6;
-  o.force_tolerance = 0;
-  const SpaceMappingResult r = run_space_mapping(s, start, fine(s, {start}).front(), o, fine);
+  const SpaceMappingResult r = map_paper_design(fast_settings(), o, off_by(0.75, 0.2));
   ASSERT_TRUE(r.converged) << r.reason;
   const auto samples = correction_samples(r.iterations);
   double lo = 1e9, hi = -1e9;

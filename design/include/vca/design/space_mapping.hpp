@@ -16,8 +16,14 @@
 //                 through it).
 //                 A design whose FEA force reverses (k_F <= 0) is left out of the fit and raises
 //                 m_min to reversal_raise x its l_m/s (T5.43).
-//   stop          a design with min_x F_FEA >= F_N (1 - force_tolerance) (converged; the redesign
-//                 preferred), or max_iterations (reason reported).
+//                 Once the "current" design meets the force it is kept and not re-made; the
+//                 redesign goes on.
+//   accepted      min_x F_FEA >= F_N (1 - force_tolerance) and no other failure but saturation
+//                 (power, demagnetisation, a failed position reject a design; the stator sizing
+//                 that follows removes saturation).
+//   stop          an accepted redesign, or max_iterations, or
+//                 no feasible redesign after the current one passed. Converged when either route
+//                 met the force (the redesign preferred); the reason is reported.
 #include <array>
 #include <cstddef>
 #include <functional>

@@ -1,0 +1,10 @@
+#pragma once
+// cases/paper_cvca.toml loaded once per test process (the design tests' common input).
+#include <vca/casefile/case.hpp>
+
+namespace vca::test {
+
+/// The paper case (cases/paper_cvca.toml), loaded on first use.
+const casefile::Case& paper_case();
+
+}  // namespace vca::test
