@@ -17,6 +17,8 @@
 #include <vca/plot/chart.hpp>
 #include <vca/raster/png.hpp>
 
+#include "figure_png.hpp"
+
 namespace vca::design {
 
 namespace {
@@ -345,10 +347,7 @@ std::vector<unsigned char> pareto_png(const OptimizeResult& res) {
   fig.panels = {p1, p2};
   fig.width = 1400;
   fig.height = 620;
-  fig.require_font = false;
-  const plot::RenderedFigure pic = plot::render(fig);
-  if (!pic.text) common::log::warn("pareto.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
-  return raster::encode_png(pic.image);
+  return detail::figure_png(fig, "pareto.png");
 }
 
 void write_optimize_outputs(const OptimizeResult& res, common::OutputDir& out, const std::string& prefix) {

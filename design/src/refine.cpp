@@ -18,6 +18,8 @@
 #include <vca/plot/chart.hpp>
 #include <vca/raster/png.hpp>
 
+#include "figure_png.hpp"
+
 namespace vca::design {
 
 namespace {
@@ -195,7 +197,6 @@ std::vector<unsigned char> refine_history_png(const RefineResult& r, const Desig
   using plot::Series;
   using plot::Style;
   plot::Figure fig;
-  fig.require_font = false;
   fig.width = 1500;
   fig.height = 560;
   {
@@ -257,9 +258,7 @@ std::vector<unsigned char> refine_history_png(const RefineResult& r, const Desig
     p.series = {thr, lim, sat};
     fig.panels.push_back(p);
   }
-  const plot::RenderedFigure pic = plot::render(fig);
-  if (!pic.text) common::log::warn("refine_history.png: DejaVu Sans not found; drawn without text");
-  return raster::encode_png(pic.image);
+  return detail::figure_png(fig, "refine_history.png");
 }
 
 std::vector<unsigned char> refine_front_png(const RefineResult& r) {
@@ -286,10 +285,7 @@ std::vector<unsigned char> refine_front_png(const RefineResult& r) {
   fig.panels = {p};
   fig.width = 1000;
   fig.height = 640;
-  fig.require_font = false;
-  const plot::RenderedFigure pic = plot::render(fig);
-  if (!pic.text) common::log::warn("refine_front.png: DejaVu Sans not found; drawn without text");
-  return raster::encode_png(pic.image);
+  return detail::figure_png(fig, "refine_front.png");
 }
 
 }  // namespace vca::design

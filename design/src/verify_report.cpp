@@ -14,6 +14,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "figure_png.hpp"
+
 namespace vca::design {
 
 namespace {
@@ -195,10 +197,7 @@ std::vector<unsigned char> verified_front_png(const std::vector<ParetoCsvRow>& f
   fig.panels = {p1, p2};
   fig.width = 1400;
   fig.height = 620;
-  fig.require_font = false;
-  const plot::RenderedFigure pic = plot::render(fig);
-  if (!pic.text) common::log::warn("verified_front.png: DejaVu Sans not found (install fonts-dejavu-core); drawn without text");
-  return raster::encode_png(pic.image);
+  return detail::figure_png(fig, "verified_front.png");
 }
 
 }  // namespace vca::design
