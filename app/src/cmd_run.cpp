@@ -308,7 +308,7 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
   }
 
   // [7b] Opt-in ([refine] stage_in_run = true): `vca refine` of the case's own design into
-  // refine/ (about a minute on the paper case; without the key run.json and the wall time do not
+  // refine/ (15-30 s on the paper case; without the key run.json and the wall time do not
   // change).
   if (c.refine && c.refine->stage_in_run && c.model.cvca) {
     const auto t1 = std::chrono::steady_clock::now();

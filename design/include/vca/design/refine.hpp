@@ -27,7 +27,7 @@ struct RefineOptions {
   std::size_t screening_positions = 8;  ///< positions of the loop's FEA screening (2..200)
   SpaceMappingOptions mapping;
   StatorSizingOptions stator;         ///< its `screening` is filled in by run_refine
-  bool stage_in_run = false;          ///< `vca run` runs a refine stage (opt-in: ~1 min on the paper case)
+  bool stage_in_run = false;          ///< `vca run` runs a refine stage (opt-in: 15-30 s on the paper case)
 };
 
 struct RefineResult {
