@@ -96,12 +96,15 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
   std::optional<std::size_t> redesign_pass, current_pass;  // first passing iteration of each route
   for (std::size_t k = 1; k <= o.max_iterations; ++k) {
     const std::vector<CorrectionSample> samples = correction_samples(res.iterations);
+    // No design with a positive force yet (the start reversed): the uncorrected circuit with the
+    // raised validity bound designs the first sample.
     if (samples.empty()) {
-      res.reason = "no verified design with a positive force to fit the correction to (the FEA failed or the force "
-                   "reversed everywhere)";
-      break;
+      res.correction = ModelCorrection{};
+      res.correction.q_min = q_min;
+      res.correction.m_min = m_min;
+    } else {
+      res.correction = fit_correction(samples, q_min, m_min);
     }
-    res.correction = fit_correction(samples, q_min, m_min);
     DesignSettings sk = s;
     sk.correction = res.correction;
     sk.spec.F = F_N * (1 + o.force_margin);
@@ -125,7 +128,8 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
     // Route "current": the start's geometry with J re-solved on the corrected circuit (the
     // circuit's F is linear in J): J = J_0 F_N (1 + margin) / (k_F(q_0) F_circuit,0), rounded up
     // to 0.1 A/mm^2 with round_to_mm; judged by the FEA like any design (P, saturation).
-    if (!current_pass) {
+    // (Not when the start's force reverses: the reluctance force grows with I^2, more J cannot help.)
+    if (!current_pass && res.iterations.front().k_F_measured > 0) {
       const SpaceMappingIteration& s0 = res.iterations.front();
       const mesh::CvcaParams& p0 = s0.candidate.geometry.cvca;
       const double J0 = circuit_geometry(p0).J;

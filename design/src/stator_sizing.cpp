@@ -35,7 +35,7 @@ struct Loop {
   const DesignSettings* s = nullptr;
   const StatorSizingOptions* o = nullptr;
   const VerifyCandidate* start = nullptr;
-  double V0 = 1, F_floor = 0, t = 0.1;
+  double V0 = 1, F_floor = 0, F_scale = 1, t = 0.1;
   std::map<std::tuple<long long, long long, long long>, CandidateVerdict> cache;
   std::vector<StatorEvaluation> history;
   std::size_t fea = 0;
@@ -75,7 +75,7 @@ struct Loop {
       e.sat_region = v.sat_region;
       e.F_min = v.F_min;
       e.c_sat = (e.sat_fraction - (t - o->saturation_margin)) / t;
-      e.c_F = (F_floor - e.F_min) / F_floor;
+      e.c_F = (F_floor - e.F_min) / F_scale;
     }
     e.sat_margin = t - e.sat_fraction;
     e.feasible = e.status == "ok" && e.c_sat <= 0 && e.c_F <= 0 &&
@@ -168,10 +168,11 @@ StatorSizingResult size_stator_by_fea(const DesignSettings& s, const VerifyCandi
   const double x0_mm[3] = {p0.x1 / mm, p0.x2 / mm, p0.x3 / mm};
   VerifyCandidate snapped;
   res.start_verdict = L.verdict(L.key_of(x0_mm), snapped);
-  res.F_floor = std::isfinite(res.start_verdict.F_min) && res.start_verdict.F_min < o.screening.F_required
-                    ? std::max(res.start_verdict.F_min * (1 - o.force_slack), 1e-3)
-                    : o.screening.F_required;
+  const double F0 = res.start_verdict.F_min;
+  res.F_floor = std::isfinite(F0) && F0 < o.screening.F_required ? F0 - o.force_slack * std::abs(F0)
+                                                                  : o.screening.F_required;
   L.F_floor = res.F_floor;
+  L.F_scale = o.screening.F_required > 0 ? o.screening.F_required : 1.0;
 
   const double lo_x3 = std::max(o.min_thickness, p0.s - p0.l_m);
   std::vector<double> lo = {o.min_thickness / mm, o.min_thickness / mm, lo_x3 / mm};

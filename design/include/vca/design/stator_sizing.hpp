@@ -10,8 +10,8 @@
 //   c_sat = (max_x max_R f_R - (t - saturation_margin)) / t <= 0   the one saturation verdict
 //           (T3.16) with a margin: f_R the region's volume fraction above the knee, t the
 //           threshold; f_R <= t is exactly "not saturated";
-//   c_F   = (F_floor - min_x F_dir) / F_floor <= 0                 the force requirement:
-//           F_floor = F_N when the start meets it, else the start's own F_min (1 - force_slack)
+//   c_F   = (F_floor - min_x F_dir) / F_N <= 0                     the force requirement:
+//           F_floor = F_N when the start meets it, else F_min,0 - force_slack |F_min,0|
 //           (sizing must not cost force it does not have; the force itself is space mapping's
 //           job, 5.9; the slack, 0.2 %, is the mesh noise of F between stators, without it the
 //           start's own force is a hair from infeasible for every other stator);
@@ -45,7 +45,7 @@ struct StatorSizingOptions {
   /// Required distance below the saturation threshold, as a volume fraction (0.01: 1 % of the
   /// region's volume), so that the final check with the full verify settings also passes.
   double saturation_margin = 0.01;
-  /// Relative force the sizing may lose when the start misses F_N (F_floor = F_min,0 (1 - slack)).
+  /// Relative force the sizing may lose when the start misses F_N (F_floor = F_min,0 - slack |F_min,0|).
   double force_slack = 0.002;
   VerifyOptions screening;           ///< the FEA of each evaluation (positions, mesh, currents)
 };
