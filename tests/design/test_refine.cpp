@@ -167,3 +167,37 @@ TEST(StatorSizing, IronVolumeIsTheSumOfThePlateYokePoleAndShell) {
   o.max_evaluations = 501;
   EXPECT_THROW(size_stator_by_fea(s, case_candidates(s, *paper().model.cvca).front(), o), common::InputError);
 }
+
+// The sizing loop's bookkeeping on a cheap screening (2 positions, 4 evaluations): every entry
+// of the constraint history is its own verdict's numbers by (T5.40), the floor is
+// F_min,0 - slack |F_min,0| (the paper's design misses F_N), the start is the first evaluation.
+TEST(StatorSizing, ConstraintHistoryIsTheVerdictsByTheStatedFormulas) {
+  const DesignSettings s = casefile::design_settings(paper());
+  const VerifyCandidate start = case_candidates(s, *paper().model.cvca).front();
+  StatorSizingOptions o;
+  o.screening = casefile::verify_options(paper());
+  o.screening.positions = 2;
+  o.screening.threads = 1;
+  o.max_evaluations = 4;
+  const StatorSizingResult r = size_stator_by_fea(s, start, o);
+  const double F0 = r.start_verdict.F_min, t = o.screening.post.sat_threshold;
+  ASSERT_LT(F0, 15.0);
+  EXPECT_DOUBLE_EQ(r.F_floor, F0 - o.force_slack * std::abs(F0));
+  ASSERT_EQ(r.history.size(), r.iterations);
+  ASSERT_GE(r.iterations, 1u);
+  EXPECT_LE(r.iterations, 4u);
+  EXPECT_LE(r.fea_evaluations, r.iterations);
+  const auto& first = r.history.front();
+  EXPECT_NEAR(first.x1, start.geometry.cvca.x1, 1e-12);
+  EXPECT_NEAR(first.x2, start.geometry.cvca.x2, 1e-12);
+  EXPECT_NEAR(first.x3, start.geometry.cvca.x3, 1e-12);
+  EXPECT_EQ(first.sat_fraction, r.start_verdict.sat_fraction_max);
+  for (const auto& e : r.history) {
+    mesh::CvcaParams p = start.geometry.cvca;
+    p.x1 = e.x1, p.x2 = e.x2, p.x3 = e.x3;
+    EXPECT_DOUBLE_EQ(e.V_iron, iron_volume(p));
+    EXPECT_DOUBLE_EQ(e.c_sat, (e.sat_fraction - (t - o.saturation_margin)) / t);
+    EXPECT_DOUBLE_EQ(e.c_F, (r.F_floor - e.F_min) / 15.0);
+    EXPECT_EQ(e.feasible, e.status == "ok" && e.c_sat <= 0 && e.c_F <= 0);
+  }
+}
