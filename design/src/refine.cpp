@@ -151,6 +151,7 @@ std::string refine_json_text(const RefineResult& r, const RefineOptions& o, cons
                      {"note", it.note}});
     }
     j["space_mapping"] = {{"converged", r.mapping->converged},
+                          {"redesign_converged", r.mapping->redesign_converged},
                           {"reason", r.mapping->reason},
                           {"fea_evaluations", r.mapping->fea_evaluations},
                           {"chosen", r.mapping->best},

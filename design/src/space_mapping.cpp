@@ -181,18 +181,33 @@ SpaceMappingResult run_space_mapping(const DesignSettings& s, const VerifyCandid
       break;
     }
   }
-  // Converged: the redesign preferred (the front's recommended design), else the start's geometry
-  // at its re-solved J.
-  if (const auto pass = redesign_pass ? redesign_pass : current_pass) {
+  // Converged: a route was accepted. Of the accepted designs the smaller actuator is chosen (its
+  // envelope pi R_A^2 L_A: the paper's objectives r, g, r_m are its size), so a redesign that
+  // meets the force with a larger actuator than the start's geometry at its re-solved J does not
+  // replace it.
+  res.redesign_converged = redesign_pass.has_value();
+  if (redesign_pass || current_pass) {
+    auto envelope = [&](std::size_t i) {
+      const auto& p = res.iterations[i].candidate.geometry.cvca;
+      return p.R_A() * p.R_A() * p.L_A();
+    };
+    std::size_t pick = redesign_pass ? *redesign_pass : *current_pass;
+    if (redesign_pass && current_pass && envelope(*current_pass) < envelope(*redesign_pass)) pick = *current_pass;
     res.converged = true;
-    res.best = *pass;
-    const auto& it = res.iterations[*pass];
-    res.reason = fmt::format("iteration {} ({}): F_min = {:.2f} N >= {:.4g} N over the stroke", it.iteration, it.route,
-                             it.verdict.F_min, F_ok);
+    res.best = pick;
+    auto text = [&](std::size_t i) {
+      const auto& it = res.iterations[i];
+      return fmt::format("iteration {} ({}): F_min = {:.2f} N >= {:.4g} N over the stroke", it.iteration, it.route,
+                         it.verdict.F_min, F_ok);
+    };
+    res.reason = text(pick);
     if (!redesign_pass)
       res.reason += res.last_redesign_failure.empty()
-                        ? fmt::format("; no redesign was accepted (force met, nothing but saturation failing) in {} iterations", res.iterations.back().iteration)
+                        ? fmt::format("; no redesign was accepted (force met, nothing but saturation failing) in {} "
+                                      "iterations", res.iterations.back().iteration)
                         : "; redesign: " + res.last_redesign_failure;
+    else if (pick != *redesign_pass)
+      res.reason += fmt::format("; chosen over the accepted redesign of {} (a larger actuator)", text(*redesign_pass));
   }
   if (!res.converged && res.reason.empty())
     res.reason = fmt::format("not converged in {} iterations: the best F_min is below {:.4g} N", o.max_iterations, F_ok);

@@ -23,7 +23,7 @@ TEST(RefineOptions, DefaultsAndConversion) {
   EXPECT_TRUE(d.stator_sizing);
   EXPECT_FALSE(d.stage_in_run);
   EXPECT_EQ(d.screening_positions, 8u);
-  EXPECT_EQ(d.mapping.max_iterations, 5u);
+  EXPECT_EQ(d.mapping.max_iterations, 10u);
   EXPECT_EQ(d.stator.max_evaluations, 40u);
   EXPECT_DOUBLE_EQ(d.mapping.m_min, 0.5);
   EXPECT_DOUBLE_EQ(d.mapping.q_min, 0.0);

@@ -23,7 +23,8 @@
 //                 that follows removes saturation).
 //   stop          an accepted redesign, or max_iterations, or
 //                 no feasible redesign after the current one passed. Converged when either route
-//                 met the force (the redesign preferred); the reason is reported.
+//                 was accepted; of the accepted designs the smaller actuator (pi R_A^2 L_A) is
+//                 chosen; the reason is reported.
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -38,7 +39,7 @@
 namespace vca::design {
 
 struct SpaceMappingOptions {
-  std::size_t max_iterations = 5;  ///< corrected designs verified (1..50), the start not counted
+  std::size_t max_iterations = 10; ///< iterations (1..50), the start not counted
   double force_margin = 0.02;      ///< the corrected circuit is asked for F_N (1 + force_margin)
   double force_tolerance = 0;      ///< converged when min_x F_FEA >= F_N (1 - force_tolerance)
   double q_min = 0;                ///< validity l >= q_min g (T5.43); 0 = none
@@ -73,11 +74,14 @@ struct SpaceMappingIteration {
 struct SpaceMappingResult {
   std::vector<SpaceMappingIteration> iterations;  ///< [0] = the start
   ModelCorrection correction;        ///< fitted to all samples (the last fit)
-  bool converged = false;
+  bool converged = false;            ///< a design was accepted (either route)
+  bool redesign_converged = false;   ///< a redesign was accepted (the corrected front's recommended design)
   std::string reason;                ///< why it stopped, in words
   std::string last_redesign_failure; ///< the last iteration whose corrected circuit had no feasible design
   std::size_t fea_evaluations = 0;   ///< fine-model calls, the start included
-  std::size_t best = 0;              ///< the converged iteration, else the one with the largest F_min
+  /// The chosen iteration: of the accepted designs the smaller envelope pi R_A^2 L_A; else the
+  /// largest F_min.
+  std::size_t best = 0;
 };
 
 /// Samples of the iterations with a finite measured k_F.
