@@ -222,7 +222,8 @@ std::vector<unsigned char> refine_history_png(const RefineResult& r, const Desig
     const double x_hi = std::max(1.0, fea_pts.x.empty() ? 1.0 : fea_pts.x.back());
     Series req{"requirement F_N", {0.0, x_hi}, {s.spec.F, s.spec.F}, Color{214, 39, 40}, 1.5, Style::Dashed};
     p.series = {req, start, redesign, current, pred};
-    p.legend = plot::LegendPlace::BottomRight;
+    p.legend = plot::LegendPlace::TopLeft;
+    p.y_margin = 0.6;  // room above the data for the legend
     fig.panels.push_back(p);
   }
   Series vol{"iron volume", {}, {}, Color{44, 160, 44}, 2, Style::Line};
