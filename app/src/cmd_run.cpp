@@ -208,6 +208,22 @@ int run_main_job(const std::string& case_file, const std::string& out_dir) {
     summary["simulate"] = {{"table", table}, {"sim", sim_json}, {"wall_s", seconds_since(t0)}};
   }
 
+  // A stage the case does not ask for is said so (issue 13.8), and listed in run.json.
+  nlohmann::ordered_json skipped = nlohmann::ordered_json::object();
+  if (!dyn_params) {
+    fmt::print("[simulate] skipped: the case has no [dynamics] section (docs/case-format.md)\n");
+    skipped["simulate"] = "no [dynamics] section";
+  }
+  if (!design_settings) {
+    fmt::print("[optimize] skipped: the case has no [design] section, so no front is optimised or verified\n");
+    skipped["optimize"] = skipped["verify"] = "no [design] section";
+  }
+  if (!c.model.cvca) {
+    fmt::print("[verify]   skipped for the case's own design: verification needs a [cvca] design\n");
+    skipped["verify_case"] = "a [[region]] case: verification needs a [cvca] design";
+  }
+  if (!skipped.empty()) summary["skipped"] = skipped;
+
   // [5] the design study, if the case asks for one.
   if (design_settings) {
     t0 = std::chrono::steady_clock::now();
