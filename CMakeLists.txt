@@ -1,7 +1,8 @@
 # vca: axisymmetric magnetostatic FEA and design verification for cylindrical voice-coil actuators.
 # Modules are built in dependency order; each folder declares its own library target:
 #   common <- mesh <- graphics/ (raster, plot, render) ; mesh <- solver <- postproc;
-#   design, dynamics on mesh and graphics/plot; casefile on all of them; app on casefile;
+#   design, dynamics on mesh and graphics/plot; uncertainty (tolerance analysis) on design;
+#   casefile on all of them; app on casefile;
 #   report (report.html from a run's files) on common only.
 #   docs/architecture.md has the graph.
 cmake_minimum_required(VERSION 3.20)
@@ -53,6 +54,7 @@ add_subdirectory(graphics)
 add_subdirectory(solver)
 add_subdirectory(postproc)
 add_subdirectory(design)
+add_subdirectory(uncertainty)
 add_subdirectory(dynamics)
 add_subdirectory(casefile)
 add_subdirectory(app)

@@ -10,9 +10,10 @@ add_library(vca_cli STATIC
   src/cmd_render.cpp src/render_stage.cpp
   src/cmd_sweep.cpp src/sweep_frames.cpp
   src/cmd_verify.cpp src/verify_stage.cpp src/parse_options.cpp
-  src/cmd_report.cpp)
+  src/cmd_report.cpp
+  src/cmd_tolerance.cpp)
 target_include_directories(vca_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vca_cli PUBLIC vca::casefile vca::mesh vca::solver vca::postproc vca::render vca::design vca::dynamics CLI11::CLI11
+target_link_libraries(vca_cli PUBLIC vca::casefile vca::mesh vca::solver vca::postproc vca::render vca::design vca::uncertainty vca::dynamics CLI11::CLI11
                                      nlohmann_json::nlohmann_json)
 target_link_libraries(vca_cli PUBLIC vca::plot)  # fit.png of vca identify
 target_link_libraries(vca_cli PUBLIC vca::report)  # vca report, and vca run's last stage

@@ -12,6 +12,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 vca_add_module(casefile
   SOURCES src/toml_reader.cpp src/load_case.cpp src/read_problem.cpp src/read_materials.cpp
           src/read_solver.cpp src/read_postproc.cpp src/read_render.cpp src/read_design.cpp
-          src/read_dynamics.cpp ${CMAKE_CURRENT_BINARY_DIR}/material_library_data.cpp
-  PUBLIC_DEPS vca::mesh vca::solver vca::postproc vca::render vca::design vca::dynamics
+          src/read_dynamics.cpp src/read_tolerance.cpp ${CMAKE_CURRENT_BINARY_DIR}/material_library_data.cpp
+  PUBLIC_DEPS vca::mesh vca::solver vca::postproc vca::render vca::design vca::uncertainty vca::dynamics
   PRIVATE_DEPS tomlplusplus::tomlplusplus)

@@ -24,5 +24,6 @@ void register_render(CLI::App& app, Action& action);    // cmd_render.cpp (issue
 void register_sweep(CLI::App& app, Action& action);     // cmd_sweep.cpp (issue 4)
 void register_verify(CLI::App& app, Action& action);    // cmd_verify.cpp (issue 12)
 void register_report(CLI::App& app, Action& action);    // cmd_report.cpp (issue 16)
+void register_tolerance(CLI::App& app, Action& action); // cmd_tolerance.cpp (issue 18)
 
 }  // namespace vca::app

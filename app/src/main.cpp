@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   vca::app::register_solve(app, action);
   vca::app::register_sweep(app, action);
   vca::app::register_verify(app, action);
+  vca::app::register_tolerance(app, action);
   vca::app::register_optimize(app, action);
   vca::app::register_simulate(app, action);
   vca::app::register_identify(app, action);

@@ -34,7 +34,8 @@ Case load_case(const std::filesystem::path& file) {
   const mesh::CvcaParams* cvca = c.model.cvca ? &*c.model.cvca : nullptr;
   if (detail::section(root, fname, "design")) c.design = detail::read_design(root, fname, c.model.base.materials, cvca);
   if (detail::section(root, fname, "dynamics")) c.dynamics = detail::read_dynamics(root, file, cvca);
-  for (const char* s : {"solver", "postproc", "render", "design", "dynamics"}) top.accept(s);
+  c.tolerance = detail::read_tolerance(root, fname);
+  for (const char* s : {"solver", "postproc", "render", "design", "dynamics", "tolerance"}) top.accept(s);
   top.finish();
   return c;
 }

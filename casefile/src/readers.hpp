@@ -3,6 +3,7 @@
 // of the parsed document strictly (finish(): unknown keys are errors) and returns SI structs.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <toml++/toml.h>
@@ -28,6 +29,8 @@ RenderSettings read_render(const toml::table& root, const std::string& file);
 design::DesignSettings read_design(const toml::table& root, const std::string& file,
                                    const std::map<std::string, mesh::MaterialSpec>& materials,
                                    const mesh::CvcaParams* cvca);
+/// [tolerance] (absent: nullopt).
+std::optional<uncertainty::ToleranceSpec> read_tolerance(const toml::table& root, const std::string& file);
 /// [dynamics] (absent: the paper's defaults). The coil diameter comes from @p cvca (2 x outer
 /// coil radius) if given, else from dynamics.thermal.coil_diameter_mm. Relative paths are resolved
 /// against the case file's folder.

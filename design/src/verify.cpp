@@ -195,7 +195,8 @@ std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const s
               o.break_candidates_for_testing.end())
             p.g = 0.5 * p.c;  // the coil cannot fit: validate() refuses it (test hook)
           const mesh::Model model =
-              mesh::cvca_model(p, o.materials, o.mesh_controls, o.boundary, cand.label, o.source);
+              mesh::cvca_model(p, cand.materials.empty() ? o.materials : cand.materials, o.mesh_controls,
+                               o.boundary, cand.label, o.source);
           postproc::SweepOptions so;
           so.x = screening_positions(p.s, o.positions);
           so.currents = o.currents.empty() ? std::vector<double>{p.current()} : o.currents;

@@ -22,6 +22,7 @@
 #include <vca/postproc/sweep_plots.hpp>
 #include <vca/render/plot.hpp>
 #include <vca/solver/solver_options.hpp>
+#include <vca/uncertainty/tolerance_spec.hpp>
 
 namespace vca::casefile {
 
@@ -56,6 +57,7 @@ struct Case {
   RenderSettings render;                 ///< [render]
   std::optional<design::DesignSettings> design;      ///< [design], if the case has one
   std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
+  std::optional<uncertainty::ToleranceSpec> tolerance;  ///< [tolerance], if the case has one
 
   const std::string& name() const { return model.name; }
   double default_x() const { return model.default_x(); }

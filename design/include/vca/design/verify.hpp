@@ -15,6 +15,7 @@
 // candidate's sweep is deterministic (T3.15) and candidates are independent.
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ struct VerifyCandidate {
   bool selected = false;          ///< the optimiser's selected design
   std::optional<ParetoCsvRow> pareto;  ///< its pareto.csv row, if it came from one
   CandidateGeometry geometry;     ///< the [cvca] to mesh, with warnings
+  /// Its own materials (a tolerance sample's scaled B_r or B-H curve); empty: VerifyOptions::materials.
+  std::map<std::string, mesh::MaterialSpec> materials;
 };
 
 struct VerifyOptions {
