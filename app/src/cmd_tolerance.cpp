@@ -62,15 +62,15 @@ int run_tolerance(const ToleranceRequest& rq) {
   design::VerifyOptions o = casefile::verify_options(c);
   o.positions = spec.positions;
   o.threads = rq.threads;
-  const uncertainty::ToleranceStudy study = uncertainty::plan_tolerance(s, *c.model.cvca, o.materials, spec, c.file.string());
-  // Bounded cost: the estimate is made and checked before any sweep runs.
-  const double cpu_s = uncertainty::estimate_cpu_s(study, o);
+  // Bounded cost: the estimate is made and checked before anything is planned or swept.
+  const double cpu_s = uncertainty::estimate_cpu_s(*c.model.cvca, spec, o);
   const unsigned threads = rq.threads ? rq.threads : common::default_thread_count();
   if (cpu_s > uncertainty::max_cpu_s)
     throw common::InputError(c.file.string(), rq.samples ? "--samples" : "tolerance.samples", 0,
                              fmt::format("{} samples x {} positions are estimated at {:.3g} CPU hours, above the limit "
                                          "of {:.3g}: take fewer samples or positions",
                                          spec.samples, spec.positions, cpu_s / 3600, uncertainty::max_cpu_s / 3600));
+  const uncertainty::ToleranceStudy study = uncertainty::plan_tolerance(s, *c.model.cvca, o.materials, spec, c.file.string());
   common::log::info("tolerance: {} samples + nominal x {} positions, estimated {:.0f} CPU s ({:.0f} s on {} threads)",
                     spec.samples, spec.positions, cpu_s, cpu_s / threads, threads);
 

@@ -194,9 +194,9 @@ std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const s
           if (std::find(o.break_candidates_for_testing.begin(), o.break_candidates_for_testing.end(), k) !=
               o.break_candidates_for_testing.end())
             p.g = 0.5 * p.c;  // the coil cannot fit: validate() refuses it (test hook)
-          const mesh::Model model =
-              mesh::cvca_model(p, cand.materials.empty() ? o.materials : cand.materials, o.mesh_controls,
-                               o.boundary, cand.label, o.source);
+          std::map<std::string, mesh::MaterialSpec> materials = o.materials;
+          for (const auto& [name, m] : cand.materials) materials[name] = m;
+          const mesh::Model model = mesh::cvca_model(p, materials, o.mesh_controls, o.boundary, cand.label, o.source);
           postproc::SweepOptions so;
           so.x = screening_positions(p.s, o.positions);
           so.currents = o.currents.empty() ? std::vector<double>{p.current()} : o.currents;

@@ -1,5 +1,6 @@
 # End-to-end tests of the `vca` executable: exit codes, outputs, no half-written output on error.
 vca_add_gtest(test_app SOURCES test_cli.cpp test_cli_solve.cpp test_cli_optimize.cpp test_cli_render.cpp test_cli_sweep.cpp test_cli_verify.cpp
+              test_cli_tolerance.cpp
               DEPS vca::common vca::render vca::report nlohmann_json::nlohmann_json LABEL case)
 target_compile_definitions(test_app PRIVATE VCA_EXE="$<TARGET_FILE:vca>")
 add_dependencies(test_app vca)

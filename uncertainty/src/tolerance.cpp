@@ -45,18 +45,20 @@ ToleranceStudy plan_tolerance(const design::DesignSettings& s, const mesh::CvcaP
     c.label = fmt::format("sample {}", i + 1);
     c.geometry.cvca = pd.cvca;
     c.geometry.warnings.clear();
-    c.materials = std::move(pd.materials);
+    for (const std::string& name : {nominal.magnet_material, nominal.core_material})
+      if (pd.materials.at(name).Br != materials.at(name).Br || pd.materials.at(name).bh_B != materials.at(name).bh_B ||
+          pd.materials.at(name).mu_r != materials.at(name).mu_r)
+        c.materials[name] = pd.materials.at(name);
     st.candidates.push_back(std::move(c));
     st.deviations.push_back(std::move(dev));
   }
   return st;
 }
 
-double estimate_cpu_s(const ToleranceStudy& study, const design::VerifyOptions& o) {
-  const mesh::CvcaParams& p = study.candidates.front().geometry.cvca;
-  const mesh::Model m = mesh::cvca_model(p, o.materials, o.mesh_controls, o.boundary, "nominal", o.source);
-  const double triangles = mesh::estimate_mesh(m.problem_at(p.x, mesh::CoilModel::Band), 1e9).triangles;
-  return static_cast<double>(study.candidates.size()) * static_cast<double>(study.spec.positions) * triangles *
+double estimate_cpu_s(const mesh::CvcaParams& nominal, const ToleranceSpec& spec, const design::VerifyOptions& o) {
+  const mesh::Model m = mesh::cvca_model(nominal, o.materials, o.mesh_controls, o.boundary, "nominal", o.source);
+  const double triangles = mesh::estimate_mesh(m.problem_at(nominal.x, mesh::CoilModel::Band), 1e9).triangles;
+  return static_cast<double>(spec.samples + 1) * static_cast<double>(spec.positions) * triangles *
          cpu_s_per_triangle_position;
 }
 

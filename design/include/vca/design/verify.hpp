@@ -39,7 +39,8 @@ struct VerifyCandidate {
   bool selected = false;          ///< the optimiser's selected design
   std::optional<ParetoCsvRow> pareto;  ///< its pareto.csv row, if it came from one
   CandidateGeometry geometry;     ///< the [cvca] to mesh, with warnings
-  /// Its own materials (a tolerance sample's scaled B_r or B-H curve); empty: VerifyOptions::materials.
+  /// Materials of its own (a tolerance sample's scaled B_r or B-H curve): they replace the
+  /// VerifyOptions::materials of the same name for this candidate.
   std::map<std::string, mesh::MaterialSpec> materials;
 };
 

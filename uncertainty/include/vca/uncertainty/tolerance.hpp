@@ -30,7 +30,8 @@ struct ToleranceStudy {
 };
 
 /// Plan the study: check_tolerances (InputError naming @p file), the LHS points, each sample's
-/// built actuator (perturb, T7.2) as a verification candidate with its own materials.
+/// built actuator (perturb, T7.2) as a verification candidate carrying the materials it
+/// changes (the magnet's, the core's; the others come from the verify options).
 ToleranceStudy plan_tolerance(const design::DesignSettings& s, const mesh::CvcaParams& nominal,
                               const std::map<std::string, mesh::MaterialSpec>& materials, const ToleranceSpec& spec,
                               const std::string& file);
@@ -42,9 +43,9 @@ inline constexpr double cpu_s_per_triangle_position = 2.2e-5;
 /// Most CPU time a study may need by its estimate: 1e7 s (2 800 CPU hours, 5.4 h on 512 ranks).
 inline constexpr double max_cpu_s = 1e7;
 
-/// The estimated CPU time of the study [s]: (samples + 1) x positions x triangles of the
-/// nominal band mesh (mesh::estimate_mesh) x cpu_s_per_triangle_position.
-double estimate_cpu_s(const ToleranceStudy& study, const design::VerifyOptions& o);
+/// The estimated CPU time of a study [s], made before it is planned: (samples + 1) x positions x
+/// triangles of the nominal band mesh (mesh::estimate_mesh) x cpu_s_per_triangle_position.
+double estimate_cpu_s(const mesh::CvcaParams& nominal, const ToleranceSpec& spec, const design::VerifyOptions& o);
 
 /// One output of the screening verdict, in case units.
 struct OutputColumn {
