@@ -85,25 +85,28 @@ void check_tolerances(const ToleranceSpec& spec, const mesh::CvcaParams& nominal
       throw common::InputError(file, key, 0, "the tolerance must be a positive number");
     if (t.distribution == Distribution::Normal && !(t.sigmas > 0 && t.sigmas <= 10))
       throw common::InputError(file, key + ".sigmas", 0, "must lie in (0, 10]");
-    double base = 0;
+    // The length a deviation of -t (or +t) would use up, and its name.
+    double base = 1;
+    const char* limit = "";
     switch (t.parameter) {
-      case Parameter::Br: case Parameter::BHScale: base = 1; break;
-      case Parameter::Gap: base = nominal.c_out(); break;  // the bore must clear the coil
-      case Parameter::CoilPosition: base = std::min(nominal.c_in, nominal.c_out()); break;
-      case Parameter::CoreRadius: base = std::min(nominal.r, nominal.c_in); break;
-      case Parameter::MagnetRadius: base = nominal.r_m; break;
-      case Parameter::MagnetLength: base = nominal.l_m; break;
-      case Parameter::PoleThickness: base = nominal.l; break;
-      case Parameter::PlateThickness: base = nominal.x1; break;
-      case Parameter::ShellThickness: base = nominal.x2; break;
-      case Parameter::YokeHeight: base = nominal.x3; break;
+      case Parameter::Br: case Parameter::BHScale: break;
+      case Parameter::Gap: base = nominal.c_out(), limit = "the coil's outer clearance c_out"; break;
+      case Parameter::CoilPosition:
+        base = std::min(nominal.c_in, nominal.c_out()), limit = "the coil's smaller clearance (c_in, c_out)";
+        break;
+      case Parameter::CoreRadius: base = std::min(nominal.r, nominal.c_in), limit = "the coil's inner clearance c_in"; break;
+      case Parameter::MagnetRadius: base = nominal.r_m, limit = "the magnet radius"; break;
+      case Parameter::MagnetLength: base = nominal.l_m, limit = "the magnet length"; break;
+      case Parameter::PoleThickness: base = nominal.l, limit = "the pole thickness"; break;
+      case Parameter::PlateThickness: base = nominal.x1, limit = "the plate thickness"; break;
+      case Parameter::ShellThickness: base = nominal.x2, limit = "the shell thickness"; break;
+      case Parameter::YokeHeight: base = nominal.x3, limit = "the yoke height"; break;
     }
     if (!(t.plus_minus < base))
-      throw common::InputError(
-          file, key, 0,
-          i.relative ? fmt::format("+-{} % leaves nothing at the lower end", 100 * t.plus_minus)
-                     : fmt::format("+-{} mm is not smaller than the {} it changes ({} mm)", t.plus_minus / mm, i.what,
-                                   base / mm));
+      throw common::InputError(file, key, 0,
+                               i.relative ? fmt::format("+-{} % leaves nothing at the lower end", 100 * t.plus_minus)
+                                          : fmt::format("+-{} mm is not smaller than {} ({} mm)", t.plus_minus / mm,
+                                                        limit, base / mm));
     if (t.parameter == Parameter::MagnetRadius && nominal.r_m >= nominal.r * (1 - 1e-12))
       throw common::InputError(file, key, 0,
                                "the magnet is flush with the core (r_m = r): it follows the core radius; "
