@@ -7,6 +7,6 @@ vca_add_module(design
           src/test_problems.cpp
           src/circuit.cpp src/cvca_problem.cpp src/cvca_front.cpp src/paper_check.cpp
           src/front_polish.cpp src/candidate.cpp src/candidate_geometry.cpp src/optimize.cpp
-          src/pareto_csv.cpp src/verify.cpp src/verify_report.cpp
+          src/pareto_csv.cpp src/verify.cpp src/verdict_bytes.cpp src/verify_report.cpp
   PUBLIC_DEPS vca::mesh vca::postproc
   PRIVATE_DEPS vca::plot NLopt::nlopt nlohmann_json::nlohmann_json)

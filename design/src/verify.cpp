@@ -3,7 +3,7 @@
 
 #include <vca/common/error.hpp>
 #include <vca/common/log.hpp>
-#include <vca/common/parallel.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/units.hpp>
 #include <vca/solver/field.hpp>
 
@@ -177,61 +177,70 @@ std::vector<VerifyCandidate> pareto_candidates(const DesignSettings& s, const st
   return out;
 }
 
-// (T5.36) One screening sweep per candidate, candidates in parallel: every candidate writes its
-// own slot, and each sweep runs on one thread with fixed blocks, so the results do not depend
-// on the thread count.
+// (T5.36) One screening sweep per candidate, candidates in parallel (threads, or MPI ranks
+// through common::item_runner()): every candidate's verdict travels as bytes (verdict_bytes) and
+// lands in its own slot, and each sweep runs on one thread with fixed blocks, so the results do
+// not depend on the thread count, the rank count or the order the items finished in.
 std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const std::vector<VerifyCandidate>& candidates,
                                                 const VerifyOptions& o, const std::function<void(std::size_t)>& on_done) {
-  std::vector<CandidateVerdict> out(candidates.size());
-  common::parallel_for(
-      candidates.size(),
-      [&](std::size_t k) {
-        const auto t0 = std::chrono::steady_clock::now();
-        CandidateVerdict& v = out[k];
-        const VerifyCandidate& cand = candidates[k];
-        try {
-          mesh::CvcaParams p = cand.geometry.cvca;
-          if (std::find(o.break_candidates_for_testing.begin(), o.break_candidates_for_testing.end(), k) !=
-              o.break_candidates_for_testing.end())
-            p.g = 0.5 * p.c;  // the coil cannot fit: validate() refuses it (test hook)
-          std::map<std::string, mesh::MaterialSpec> materials = o.materials;
-          for (const auto& [name, m] : cand.materials) materials[name] = m;
-          const mesh::Model model = mesh::cvca_model(p, materials, o.mesh_controls, o.boundary, cand.label, o.source);
-          postproc::SweepOptions so;
-          so.x = screening_positions(p.s, o.positions);
-          so.currents = o.currents.empty() ? std::vector<double>{p.current()} : o.currents;
-          so.threads = 1;
-          so.progress = false;
-          so.solver = o.solver;
-          so.post = o.post;
-          so.post.threads = 1;
-          so.post.apparent_inductance = false;  // L_app is not part of the verdict (L_inc is reported)
-          postproc::SweepResult r = postproc::run_sweep(model, so);
-          v.I = so.currents.front();
-          judge(s, o, cand, r, v);
-          if (o.keep_sweeps) v.sweep = std::move(r);
-        } catch (const std::exception& e) {
-          // A candidate that cannot be meshed or solved is marked; the others go on.
-          v = CandidateVerdict{};
-          v.status = "failed";
-          v.failure = std::string(e.what()).substr(0, std::string(e.what()).find('\n'));
-          v.reasons = {"solver_failed"};
-          v.details = {v.failure};
-          v.pass = false;
-          for (double* d : {&v.F_min, &v.F_max, &v.x_F_min, &v.K_min, &v.K_max, &v.K_ripple_pct, &v.F_reluctance_max,
-                            &v.sat_fraction_max, &v.sat_x, &v.B_avg_max_iron, &v.B_magnet_min, &v.demag_margin,
-                            &v.F_fea_over_analytic, &v.B_g_fea, &v.L_min, &v.L_max, &v.F_below_from, &v.F_below_to})
-            *d = nan;
-          const AnalyticPrediction an = analytic_prediction(s, cand.geometry.cvca);
-          v.F_analytic = an.forward.F;
-          v.B_g_analytic = an.B_g;
-          v.P_fea = an.forward.P;
-          common::log::warn("verify {}: {}", cand.label, v.failure);
-        }
-        v.wall_s = since(t0);
-        if (on_done) on_done(k);
-      },
-      o.threads);
+  common::ItemRunner& runner = common::item_runner();
+  if (o.keep_sweeps && runner.ranks() > 1)
+    throw common::InputError("", "--keep", 0, "the candidates' sweeps stay on the ranks that ran them: --keep needs a "
+                                             "run without mpirun");
+  std::vector<std::optional<postproc::SweepResult>> kept(o.keep_sweeps ? candidates.size() : 0);
+  const auto verify_one = [&](std::size_t k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CandidateVerdict v;
+    const VerifyCandidate& cand = candidates[k];
+    try {
+      mesh::CvcaParams p = cand.geometry.cvca;
+      if (std::find(o.break_candidates_for_testing.begin(), o.break_candidates_for_testing.end(), k) !=
+          o.break_candidates_for_testing.end())
+        p.g = 0.5 * p.c;  // the coil cannot fit: validate() refuses it (test hook)
+      std::map<std::string, mesh::MaterialSpec> materials = o.materials;
+      for (const auto& [name, m] : cand.materials) materials[name] = m;
+      const mesh::Model model = mesh::cvca_model(p, materials, o.mesh_controls, o.boundary, cand.label, o.source);
+      postproc::SweepOptions so;
+      so.x = screening_positions(p.s, o.positions);
+      so.currents = o.currents.empty() ? std::vector<double>{p.current()} : o.currents;
+      so.threads = 1;
+      so.progress = false;
+      so.solver = o.solver;
+      so.post = o.post;
+      so.post.threads = 1;
+      so.post.apparent_inductance = false;  // L_app is not part of the verdict (L_inc is reported)
+      postproc::SweepResult r = postproc::run_sweep(model, so);
+      v.I = so.currents.front();
+      judge(s, o, cand, r, v);
+      if (o.keep_sweeps) kept[k] = std::move(r);  // in this process: keep_sweeps needs one rank
+    } catch (const std::exception& e) {
+      // A candidate that cannot be meshed or solved is marked; the others go on.
+      v = CandidateVerdict{};
+      v.status = "failed";
+      v.failure = std::string(e.what()).substr(0, std::string(e.what()).find('\n'));
+      v.reasons = {"solver_failed"};
+      v.details = {v.failure};
+      v.pass = false;
+      for (double* d : {&v.F_min, &v.F_max, &v.x_F_min, &v.K_min, &v.K_max, &v.K_ripple_pct, &v.F_reluctance_max,
+                        &v.sat_fraction_max, &v.sat_x, &v.B_avg_max_iron, &v.B_magnet_min, &v.demag_margin,
+                        &v.F_fea_over_analytic, &v.B_g_fea, &v.L_min, &v.L_max, &v.F_below_from, &v.F_below_to})
+        *d = nan;
+      const AnalyticPrediction an = analytic_prediction(s, cand.geometry.cvca);
+      v.F_analytic = an.forward.F;
+      v.B_g_analytic = an.B_g;
+      v.P_fea = an.forward.P;
+      common::log::warn("verify {}: {}", cand.label, v.failure);
+    }
+    v.wall_s = since(t0);
+    return verdict_bytes(v);
+  };
+  const std::vector<std::string> bytes = runner.run(candidates.size(), verify_one, o.threads, on_done);
+  std::vector<CandidateVerdict> out;
+  out.reserve(bytes.size());
+  for (std::size_t k = 0; k < bytes.size(); ++k) {
+    out.push_back(verdict_from_bytes(bytes[k]));
+    if (o.keep_sweeps) out.back().sweep = std::move(kept[k]);
+  }
   return out;
 }
 

@@ -5,7 +5,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_image decodes pareto.
 vca_add_gtest(test_design
   SOURCES test_hypervolume.cpp test_nondominated.cpp test_variation.cpp test_nsga2.cpp
           test_circuit.cpp test_cvca_problem.cpp test_candidate.cpp
-          test_optimize.cpp test_candidate_geometry.cpp test_pareto_csv.cpp test_front_polish.cpp
+          test_optimize.cpp test_candidate_geometry.cpp test_pareto_csv.cpp test_front_polish.cpp test_verdict_bytes.cpp
   DEPS vca::design vca::casefile PkgConfig::STB nlohmann_json::nlohmann_json)
 
 # vca verify (issue 12): FEA screening sweeps of constructed candidates (~10 s): label case.

@@ -102,12 +102,19 @@ std::vector<VerifyCandidate> case_candidates(const DesignSettings& s, const mesh
 std::vector<VerifyCandidate> pareto_candidates(const DesignSettings& s, const std::vector<ParetoCsvRow>& rows,
                                                const std::string& rows_spec);
 
-/// Verify @p candidates (parallel over candidates; one slot each). Never throws for a candidate
-/// that fails: it is marked (status, failure) and the others go on. @p on_done is called after
-/// each candidate (progress), from worker threads.
+/// Verify @p candidates (parallel over candidates on common::item_runner(): threads, or the ranks
+/// of an MPI job; one slot each). Never throws for a candidate that fails: it is marked (status,
+/// failure) and the others go on. @p on_done is called after each candidate (progress), from
+/// worker threads. Under MPI only the root rank gets the verdicts; the other ranks get an empty
+/// vector. InputError for keep_sweeps with more than one rank.
 std::vector<CandidateVerdict> verify_candidates(const DesignSettings& s, const std::vector<VerifyCandidate>& candidates,
                                                 const VerifyOptions& options,
                                                 const std::function<void(std::size_t)>& on_done = {});
+
+/// A verdict as bytes and back, bit for bit (common/bytes.hpp): how a verdict travels from the
+/// rank that computed it (common::item_runner()). The kept sweep does not travel.
+std::string verdict_bytes(const CandidateVerdict& v);
+CandidateVerdict verdict_from_bytes(const std::string& bytes);
 
 /// The recommended design among the passing ones: the knee of the passing set (the largest
 /// normalised distance below the plane through the passing extremes of (r, g, r_m), T5.31) —
