@@ -3,7 +3,7 @@
 #   common <- mesh <- graphics/ (raster, plot, render) ; mesh <- solver <- postproc;
 #   design, dynamics on mesh and graphics/plot; uncertainty (tolerance analysis) on design;
 #   casefile on all of them; app on casefile;
-#   report (report.html from a run's files) on common only.
+#   report (report.html from a run's files) on common only; parallel (MPI, optional) on common, used by app.
 #   docs/architecture.md has the graph.
 cmake_minimum_required(VERSION 3.20)
 
@@ -46,8 +46,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt CONFIG REQUIRED)  # design (front polishing), dynamics (identification)
+# MPI (issue 18): optional, on by default when found (OpenMPI: libopenmpi-dev). Only
+# parallel/ sees it; a build without it runs everything in one process.
+find_package(MPI QUIET COMPONENTS C)
+option(VCA_MPI "Build the MPI runner (mpirun -np N vca verify/tolerance)" ${MPI_C_FOUND})
+if(VCA_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+endif()
 
 add_subdirectory(common)
+add_subdirectory(parallel)
 add_subdirectory(report)
 add_subdirectory(mesh)
 add_subdirectory(graphics)

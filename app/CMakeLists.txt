@@ -20,7 +20,7 @@ target_link_libraries(vca_cli PUBLIC vca::report)  # vca report, and vca run's l
 vca_set_warnings(vca_cli)
 
 add_executable(vca src/main.cpp)
-target_link_libraries(vca PRIVATE vca_cli)
+target_link_libraries(vca PRIVATE vca_cli vca::parallel)
 vca_set_warnings(vca)
 
 # Installed layout: bin/vca, lib/vca/libvca_render_gl.so (graphics/render/CMakeLists.txt), which

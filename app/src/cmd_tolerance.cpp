@@ -11,6 +11,7 @@
 
 #include <vca/casefile/case.hpp>
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/parallel.hpp>
@@ -71,14 +72,16 @@ int run_tolerance(const ToleranceRequest& rq) {
                                          "of {:.3g}: take fewer samples or positions",
                                          spec.samples, spec.positions, cpu_s / 3600, uncertainty::max_cpu_s / 3600));
   const uncertainty::ToleranceStudy study = uncertainty::plan_tolerance(s, *c.model.cvca, o.materials, spec, c.file.string());
-  common::log::info("tolerance: {} samples + nominal x {} positions, estimated {:.0f} CPU s ({:.0f} s on {} threads)",
-                    spec.samples, spec.positions, cpu_s, cpu_s / threads, threads);
+  const int ranks = common::item_runner().ranks();
+  common::log::info("tolerance: {} samples + nominal x {} positions, estimated {:.0f} CPU s ({:.0f} s on {} threads x {} "
+                    "ranks)", spec.samples, spec.positions, cpu_s, cpu_s / (threads * ranks), threads, ranks);
 
   common::Progress bar(fmt::format("tolerance {} samples x {} positions", spec.samples, spec.positions),
                        study.candidates.size());
   const std::vector<design::CandidateVerdict> verdicts =
       design::verify_candidates(s, study.candidates, o, [&](std::size_t) { bar.tick(); });
   bar.done();
+  if (!common::item_runner().root()) return common::exit_ok;  // an MPI worker rank: rank 0 writes
   const uncertainty::ToleranceAnalysis a = uncertainty::analyse(study, verdicts);
 
   common::OutputDir out(rq.out);
@@ -103,7 +106,7 @@ int run_tolerance(const ToleranceRequest& rq) {
   out.commit();
 
   const auto& F = a.output("F_min_N");
-  std::string most;
+  std::string most = F.ranking.empty() ? fmt::format("(needs {} samples)", spec.tolerances.size() + 2) : "";
   for (std::size_t k = 0; k < F.ranking.size() && k < 3; ++k)
     most += fmt::format("{}{} (SRC {:+.2f})", k ? ", " : "", uncertainty::info(spec.tolerances[F.ranking[k]].parameter).name,
                         F.src[F.ranking[k]]);

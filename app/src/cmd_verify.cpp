@@ -8,6 +8,7 @@
 
 #include <vca/casefile/case.hpp>
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
 
@@ -43,6 +44,7 @@ void register_verify(CLI::App& app, Action& action) {
       if (o->currents) o->rq.currents = parse_number_list(*o->currents, "--currents");
       common::OutputDir out(o->out);
       const VerifyRun run = run_verify_stage(c, o->rq, out, "");
+      if (!common::item_runner().root()) return common::exit_ok;  // an MPI worker rank: rank 0 writes
       for (std::size_t k = 0; k < run.candidates.size(); ++k) {
         const auto& v = run.verdicts[k];
         fmt::print("{:>8} {}{}: {}{}\n", run.candidates[k].label, v.pass ? "PASS" : "FAIL",

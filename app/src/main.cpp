@@ -4,11 +4,16 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <new>
+#include <string>
+#include <unistd.h>
 
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/output_dir.hpp>
+#include <vca/parallel/launch.hpp>
 #include <vca/report/report.hpp>
 
 #include <fmt/format.h>
@@ -17,14 +22,32 @@
 
 namespace {
 extern "C" void on_signal(int sig) {
-  // Ctrl-C during a long sweep: leave no half-written output behind.
+  // Ctrl-C during a long sweep, or the MPI launcher ending the job because a rank was lost:
+  // leave no half-written output behind, and say so (write(2) is async-signal-safe).
+  static const char msg[] = "vca: stopped by a signal (Ctrl-C, a cancelled job, or a lost MPI rank): nothing was written\n";
+  ssize_t ignored = ::write(2, msg, sizeof msg - 1);
+  (void)ignored;
   vca::common::remove_all_staging_dirs();
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
 }  // namespace
 
+/// Subcommands that distribute their items over the ranks of an MPI job (the others would run
+/// whole on every rank and race for the same outputs: refused).
+bool distributes(const std::string& name) { return name == "verify" || name == "tolerance"; }
+
 int main(int argc, char** argv) {
+  // One rank of an MPI job (mpirun / srun): the job's item runner; otherwise threads only.
+  std::unique_ptr<vca::common::ItemRunner> mpi;
+  try {
+    mpi = vca::parallel::launch(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return vca::common::exit_input_error;
+  }
+  if (mpi) vca::common::set_item_runner(mpi.get());
+  const bool root = vca::common::item_runner().root();
   CLI::App app{"vca: axisymmetric magnetostatic FEA and design verification for cylindrical "
                "voice-coil actuators"};
   app.require_subcommand(1);
@@ -52,16 +75,23 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : vca::common::exit_input_error;
   }
+  // The ranks other than 0 only work: warnings and errors, no progress messages.
   vca::common::log::set_level(quiet ? vca::common::log::Level::Error
-                            : (verbose ? vca::common::log::Level::Debug : vca::common::log::Level::Info));
+                            : (verbose ? vca::common::log::Level::Debug
+                                       : (root ? vca::common::log::Level::Info : vca::common::log::Level::Warn)));
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
     // The output directory is checked before any work (issue 13: `-o ''` or `-o FILE` failed
     // with an internal error after the whole run).
-    for (const CLI::App* sub : app.get_subcommands())
+    for (const CLI::App* sub : app.get_subcommands()) {
+      if (vca::common::item_runner().ranks() > 1 && !distributes(sub->get_name()))
+        throw vca::common::InputError("", sub->get_name(), 0,
+                                      "vca " + sub->get_name() + " runs in one process: start it without mpirun/srun "
+                                      "(verify and tolerance distribute over MPI ranks)");
       if (const CLI::Option* out = sub->get_option_no_throw("--out"))
         vca::common::check_output_target(out->results().empty() ? out->get_default_str() : out->results().back());
+    }
     return action ? action() : vca::common::exit_ok;
   } catch (const vca::common::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/parallel.hpp>
 #include <vca/common/progress.hpp>
@@ -53,6 +54,7 @@ VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, com
                run.candidates.size());
   run.verdicts = design::verify_candidates(s, run.candidates, o, [&](std::size_t) { bar.tick(); });
   bar.done();
+  if (!common::item_runner().root()) return run;  // an MPI worker rank: rank 0 writes
   for (const auto& v : run.verdicts) {
     run.verified += v.status != "failed" ? 1 : 0;
     run.passed += v.pass ? 1 : 0;

@@ -64,7 +64,9 @@ TEST(CliTolerance, WritesTheIssueOutputsTheSameForOneAndTwoThreads) {
   EXPECT_EQ(j["yield_ci95"].size(), 2u);
   EXPECT_TRUE(j["quantiles"]["F_min_N"].contains("p50"));
   EXPECT_NE(j["sensitivity"]["measure"].get<std::string>().find("standardized regression"), std::string::npos);
-  EXPECT_EQ(j["most_influential"]["parameters"].size(), 10u);
+  // 3 samples are too few for a linear fit of 10 tolerances: no ranking, and the file says why.
+  EXPECT_EQ(j["most_influential"]["parameters"].size(), 0u);
+  EXPECT_TRUE(j["most_influential"].contains("note"));
 
   r = run_vca(args + " --threads 2 -o " + d2.string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -73,7 +75,7 @@ TEST(CliTolerance, WritesTheIssueOutputsTheSameForOneAndTwoThreads) {
   auto j1 = j;
   for (auto* x : {&j1, &j2}) {
     x->erase("wall_s");
-    x->erase("execution");
+    (*x)["settings"].erase("threads");
   }
   EXPECT_EQ(j1.dump(), j2.dump());
   EXPECT_EQ(text(d1 / "tornado.png"), text(d2 / "tornado.png"));

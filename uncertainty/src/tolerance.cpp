@@ -135,10 +135,14 @@ ToleranceAnalysis analyse(const ToleranceStudy& study, const std::vector<design:
       o.low.push_back(-r.b[j] * t);
       o.high.push_back(r.b[j] * t);
     }
-    o.ranking.resize(d);
-    std::iota(o.ranking.begin(), o.ranking.end(), std::size_t{0});
-    std::stable_sort(o.ranking.begin(), o.ranking.end(),
-                     [&](std::size_t p, std::size_t q) { return std::abs(o.src[p]) > std::abs(o.src[q]); });
+    if (r.ok) {
+      o.ranking.resize(d);
+      std::iota(o.ranking.begin(), o.ranking.end(), std::size_t{0});
+      std::stable_sort(o.ranking.begin(), o.ranking.end(),
+                       [&](std::size_t p, std::size_t q) { return std::abs(o.src[p]) > std::abs(o.src[q]); });
+    } else {
+      for (auto* v : {&o.b, &o.src, &o.low, &o.high}) std::fill(v->begin(), v->end(), nan);
+    }
     a.outputs.push_back(std::move(o));
   }
   return a;

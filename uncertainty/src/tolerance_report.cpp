@@ -65,6 +65,7 @@ std::string tolerance_json_text(const ToleranceSummaryInput& in) {
                    {"F_required_N", in.options->F_required},
                    {"P_max_W", in.options->P_max},
                    {"I_A", st.candidates.front().geometry.cvca.current()},
+                   {"threads", in.threads},
                    {"estimated_cpu_s", in.estimated_cpu_s}};
   nlohmann::ordered_json tj = nlohmann::ordered_json::array();
   for (const Tolerance& t : tol) {
@@ -102,7 +103,9 @@ std::string tolerance_json_text(const ToleranceSummaryInput& in) {
   nlohmann::ordered_json sj = nlohmann::ordered_json::object();
   for (const OutputStats& o : a.outputs) {
     nlohmann::ordered_json ps = nlohmann::ordered_json::array();
-    for (std::size_t k : o.ranking)
+    std::vector<std::size_t> order = o.ranking;
+    for (std::size_t k = 0; order.empty() && k < tol.size(); ++k) order.push_back(k);  // no fit: case order
+    for (std::size_t k : order)
       ps.push_back({{"name", info(tol[k].parameter).name},
                     {"src", jnum(o.src[k])},
                     {"spearman", jnum(o.spearman[k])},
@@ -119,8 +122,9 @@ std::string tolerance_json_text(const ToleranceSummaryInput& in) {
   const OutputStats& F = a.output("F_min_N");
   for (std::size_t k : F.ranking) most.push_back(info(tol[k].parameter).name);
   j["most_influential"] = {{"output", "F_min_N"}, {"by", "|SRC|"}, {"parameters", most}};
-  // Where and how fast it ran: the only part that depends on threads and ranks.
-  j["execution"] = {{"threads", in.threads}, {"ranks", in.ranks}};
+  if (F.ranking.empty())
+    j["most_influential"]["note"] = fmt::format("the linear fit needs at least {} verified samples (tolerances + 2)",
+                                                tol.size() + 2);
   j["wall_s"] = in.wall_s;
   return j.dump(2) + "\n";
 }

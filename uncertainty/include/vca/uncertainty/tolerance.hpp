@@ -71,7 +71,9 @@ struct OutputStats {
   /// Tornado bars (T7.5): b_j x (-t_j), b_j x (+t_j), the output's change [case units] with
   /// tolerance j at either end of its band and the others nominal.
   std::vector<double> low, high;
-  std::vector<std::size_t> ranking;  ///< tolerances by |SRC|, largest first
+  /// Tolerances by |SRC|, largest first; empty when the regression needs more samples (fewer
+  /// than tolerances + 2 verified: then b, src, low, high are NaN).
+  std::vector<std::size_t> ranking;
 };
 
 struct ToleranceAnalysis {
@@ -97,7 +99,7 @@ struct ToleranceSummaryInput {
   const ToleranceAnalysis* analysis = nullptr;
   const design::VerifyOptions* options = nullptr;
   double estimated_cpu_s = 0;
-  unsigned threads = 1, ranks = 1;
+  unsigned threads = 1;  ///< --threads or the default (as verify.json's settings.threads)
   double wall_s = 0;
 };
 /// tolerance.json: settings, tolerances, nominal verdict, counts, yield with its interval,

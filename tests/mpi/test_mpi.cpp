@@ -1,0 +1,116 @@
+// vca over MPI (issue 18), run through the launcher as CI runs it:
+//   mpirun -np 2 --oversubscribe --allow-run-as-root vca ...
+// The outputs of `vca tolerance` and `vca verify` are byte-identical to a one-process run
+// (ignoring wall times), a candidate that fails on a rank is marked while the job goes on, a
+// lost rank ends the job with an error and nothing written, and commands that do not
+// distribute refuse to run as several ranks.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli_fixture.hpp"
+
+using namespace vca::test;
+
+namespace {
+
+std::string mpirun(const std::string& args, const std::string& env = "") {
+  return std::string(VCA_MPIEXEC) + " -np 2 --oversubscribe --allow-run-as-root " + env + " " + VCA_EXE + " " + args;
+}
+
+RunResult run(const std::string& cmd) {
+  const std::string log = ::testing::TempDir() + "/vca_mpi_output_" + std::to_string(::getpid()) + ".txt";
+  const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
+  RunResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  r.output.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+std::string text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// A CSV without its last column (wall_s), a JSON text without its "wall_s" lines.
+std::string csv_without_wall(const std::filesystem::path& p) {
+  std::istringstream in(text(p));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+std::string json_without_wall(const std::filesystem::path& p) {
+  std::istringstream in(text(p));
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.find("\"wall_s\"") == std::string::npos) out += line + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST(Mpi, ToleranceOutputsAreByteIdenticalToOneProcess) {
+  const auto one = fresh_dir("mpi_tol_one"), two = fresh_dir("mpi_tol_two");
+  const std::string args = "tolerance " + source("cases/paper_cvca.toml") + " --samples 12 --positions 3 --threads 1 -o ";
+  auto r = run_vca(args + one.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run(mpirun(args + two.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(csv_without_wall(one / "tolerance.csv"), csv_without_wall(two / "tolerance.csv"));
+  EXPECT_EQ(json_without_wall(one / "tolerance.json"), json_without_wall(two / "tolerance.json"));
+  for (const char* png : {"histograms.png", "tornado.png"}) EXPECT_EQ(text(one / png), text(two / png)) << png;
+}
+
+TEST(Mpi, VerifyOutputsAreByteIdenticalAndAFailedCandidateIsMarked) {
+  const auto front_dir = fresh_dir("mpi_front");
+  std::filesystem::create_directories(front_dir);
+  const auto front = front_dir / "pareto.csv";
+  {
+    // Four rows as vca optimize writes them; row 3 has g = 1.5 mm < c = 2 mm: it cannot be
+    // meshed, wherever it runs.
+    std::ofstream f(front);
+    f << "B_g_T,J_A_per_mm2,l_m_mm,l_mm,r_mm,g_mm,r_m_mm,F_N,P_W,i_w_A,V_V,R_ohm,g6_P_minus_P_max_W,"
+         "g7_r_m_minus_r_mm,g7_minus_r_m_mm,g8_c_minus_g_mm,violation,Phi_Wb,x1_mm,x2_mm,x3_mm,R_A_mm,L_A_mm,selected\n"
+         "1.46,6,60,6,15,5,15,15,14,1.8,13,7.5,-26,0,-15,-3,0,0.0009,6.5,4.4,6.5,24.4,79,1\n"
+         "1.2,6,40,4,12,6,12,15,20,2,15,7.5,-20,0,-12,-4,0,0.0006,5.2,3.5,25,21.5,73.2,0\n"
+         "1.0,6,30,3,10,8,10,15,25,2,15,7.5,-15,0,-10,-6,0,0.0004,4.4,2.6,35,20.6,72.4,0\n"
+         "1.0,6,30,3,10,1.5,10,15,25,2,15,7.5,-15,0,-10,0.5,0,0.0004,4.4,2.6,35,20.6,72.4,0\n";
+  }
+  const auto one = fresh_dir("mpi_verify_one"), two = fresh_dir("mpi_verify_two");
+  const std::string args = "verify " + source("cases/paper_cvca.toml") + " --pareto " + front.string() +
+                           " --positions 3 --threads 1 -o ";
+  auto r = run_vca(args + one.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run(mpirun(args + two.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(csv_without_wall(one / "verification.csv"), csv_without_wall(two / "verification.csv"));
+  EXPECT_EQ(json_without_wall(one / "verify.json"), json_without_wall(two / "verify.json"));
+  EXPECT_EQ(text(one / "verified_front.png"), text(two / "verified_front.png"));
+  for (int k = 0; k < 4; ++k) {
+    const auto f = std::filesystem::path("candidates") / std::to_string(k) / "cvca.toml";
+    EXPECT_EQ(text(one / f), text(two / f)) << f;
+  }
+  const std::string csv = text(two / "verification.csv");
+  EXPECT_NE(csv.find(",failed,"), std::string::npos) << csv;  // row 3 marked, the others verified
+  EXPECT_EQ(read_json(two / "verify.json")["counts"]["failed"].get<int>(), 1);
+  EXPECT_EQ(read_json(two / "verify.json")["counts"]["verified"].get<int>(), 3);
+}
+
+TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {
+  const auto dir = fresh_dir("mpi_lost");
+  const auto r = run(mpirun("tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3 -o " + dir.string(),
+                            "-x VCA_MPI_TEST_LOSE_RANK=1"));
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("signal"), std::string::npos) << r.output;
+  expect_no_output(dir);
+}
+
+TEST(Mpi, CommandsThatDoNotDistributeRefuseSeveralRanks) {
+  const auto dir = fresh_dir("mpi_sweep");
+  const auto r = run(mpirun("solve " + source("cases/paper_cvca.toml") + " -o " + dir.string()));
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("runs in one process"), std::string::npos) << r.output;
+  expect_no_output(dir);
+}
