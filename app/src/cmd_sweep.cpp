@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include <vca/common/item_runner.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
 #include <vca/casefile/case.hpp>
@@ -62,7 +63,9 @@ void register_sweep(CLI::App& app, Action& action) {
       if (!currents.empty()) so.currents = currents;
       so.threads = o->threads;
       so.keep_solutions = o->render;
+      so.distribute = true;  // over the ranks of an MPI job (issue 18); threads otherwise
       const postproc::SweepResult r = postproc::run_sweep(c.model, so);
+      if (!common::item_runner().root()) return 0;  // an MPI worker rank: rank 0 writes
       common::OutputDir out(o->out);
       postproc::write_sweep_outputs(out, "", r);
       postproc::write_sweep_plots(out, "", r, casefile::sweep_plot_options(c));

@@ -35,7 +35,7 @@ extern "C" void on_signal(int sig) {
 
 /// Subcommands that distribute their items over the ranks of an MPI job (the others would run
 /// whole on every rank and race for the same outputs: refused).
-bool distributes(const std::string& name) { return name == "verify" || name == "tolerance"; }
+bool distributes(const std::string& name) { return name == "verify" || name == "tolerance" || name == "sweep"; }
 
 int main(int argc, char** argv) {
   // One rank of an MPI job (mpirun / srun): the job's item runner; otherwise threads only.
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
       if (vca::common::item_runner().ranks() > 1 && !distributes(sub->get_name()))
         throw vca::common::InputError("", sub->get_name(), 0,
                                       "vca " + sub->get_name() + " runs in one process: start it without mpirun/srun "
-                                      "(verify and tolerance distribute over MPI ranks)");
+                                      "(verify, tolerance and sweep distribute over MPI ranks)");
       if (const CLI::Option* out = sub->get_option_no_throw("--out"))
         vca::common::check_output_target(out->results().empty() ? out->get_default_str() : out->results().back());
     }

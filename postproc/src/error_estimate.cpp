@@ -68,6 +68,7 @@ SweepErrorEstimate estimate_sweep_error(const mesh::Model& model, const SweepOpt
   fo.progress = false;
   fo.keep_solutions = false;
   fo.fail_rows_for_testing.clear();
+  fo.distribute = false;  // rank 0 alone (under MPI the other ranks have returned from run_sweep)
   // One block per position: each starts from the zero-current field, and the positions are
   // parallel work items (with the default 8 the few positions would be one block on one thread).
   fo.post.block_positions = 1;

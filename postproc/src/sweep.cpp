@@ -2,6 +2,7 @@
 #include <vca/postproc/sweep.hpp>
 
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/parallel.hpp>
 #include <vca/common/progress.hpp>
@@ -130,7 +131,8 @@ SweepRow failed_row(double x, double I, int status, const std::string& reason) {
 
 // (T3.15) Fixed mesh, fixed blocks of positions, warm starts within a block, every block started
 // from the solution with the coil's current zero, so that the result of each position depends on
-// its block only, never on the number of threads or the scheduling.
+// its block only, never on the number of threads, the scheduling or (with distribute, issue 18)
+// the rank that solved it.
 SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
   const auto t_start = Clock::now();
   SweepResult res;
@@ -169,6 +171,9 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
                        "vca sweep needs one fixed mesh: regions may not move (give the driven coil a window_mm "
                        "inside a band region and set moves = true on the coil)");
 
+  if (options.distribute && options.keep_solutions && common::item_runner().ranks() > 1)
+    throw common::InputError("", "--render", 0, "the frames need every position's field on one rank: run vca sweep "
+                                                "--render without mpirun");
   const PositionSetup setup = position_setup(c, po);
   if (!setup.has_coil) driven_coil(c, po);  // throws: nothing to sweep
   const mesh::Coil& coil0 = c.base.coils[setup.coil];
@@ -312,7 +317,33 @@ SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
       progress.tick();
     }
   };
-  common::parallel_for(nblocks * nI, run_block, threads_req);
+  common::ItemRunner& runner = common::item_runner();
+  if (options.distribute && runner.ranks() > 1) {
+    // Issue 18: the blocks over the ranks; every block's rows come back as bytes.
+    const auto block_rows = [&](std::size_t job, auto&& visit) {
+      const std::size_t k = job / nblocks, b = job % nblocks;
+      for (std::size_t i = b * bsize; i < std::min(nx, (b + 1) * bsize); ++i) visit(res.rows[k * nx + i]);
+    };
+    const std::vector<std::string> bytes = runner.run(
+        nblocks * nI,
+        [&](std::size_t job) {
+          run_block(job);
+          common::ByteWriter w;
+          block_rows(job, [&](const SweepRow& row) { write_row_bytes(w, row); });
+          return w.take();
+        },
+        options.threads ? options.threads : po.threads, {});
+    if (!runner.root()) {
+      res.rows.clear();  // rank 0 holds the rows
+      return res;
+    }
+    for (std::size_t job = 0; job < bytes.size(); ++job) {
+      common::ByteReader rd(bytes[job]);
+      block_rows(job, [&](SweepRow& row) { row = read_row_bytes(rd); });
+    }
+  } else {
+    common::parallel_for(nblocks * nI, run_block, threads_req);
+  }
   progress.done();
   res.threads = std::min<unsigned>(threads_req, static_cast<unsigned>(nblocks * nI));
 

@@ -1,6 +1,6 @@
 // vca over MPI (issue 18), run through the launcher as CI runs it:
 //   mpirun -np 2 --oversubscribe --allow-run-as-root vca ...
-// The outputs of `vca tolerance` and `vca verify` are byte-identical to a one-process run
+// The outputs of `vca tolerance`, `vca verify` and `vca sweep` are byte-identical to a one-process run
 // (ignoring wall times), a candidate that fails on a rank is marked while the job goes on, a
 // lost rank ends the job with an error and nothing written, and commands that do not
 // distribute refuse to run as several ranks.
@@ -96,6 +96,30 @@ TEST(Mpi, VerifyOutputsAreByteIdenticalAndAFailedCandidateIsMarked) {
   EXPECT_NE(csv.find(",failed,"), std::string::npos) << csv;  // row 3 marked, the others verified
   EXPECT_EQ(read_json(two / "verify.json")["counts"]["failed"].get<int>(), 1);
   EXPECT_EQ(read_json(two / "verify.json")["counts"]["verified"].get<int>(), 3);
+}
+
+TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
+  const auto one = fresh_dir("mpi_sweep_one"), two = fresh_dir("mpi_sweep_two");
+  const std::string args = "sweep " + source("cases/paper_cvca.toml") + " --threads 1 -o ";
+  auto r = run_vca(args + one.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run(mpirun(args + two.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(text(one / "table.csv"), text(two / "table.csv"));
+  for (const char* png : {"force.png", "force_constant.png", "inductance.png", "iron_saturation.png", "magnet.png"})
+    EXPECT_EQ(text(one / png), text(two / png)) << png;
+  // sweep.json: identical but for the wall and thread times (rank 0's share under MPI).
+  auto j1 = read_json(one / "sweep.json"), j2 = read_json(two / "sweep.json");
+  for (auto* j : {&j1, &j2}) {
+    for (const char* k : {"wall_s", "timings_s", "per_position_ms"}) j->erase(k);
+    (*j)["error_estimate"].erase("wall_s");
+  }
+  EXPECT_EQ(j1.dump(), j2.dump());
+  // --render needs every field on one rank: refused before any work.
+  const auto bad = fresh_dir("mpi_sweep_render");
+  r = run(mpirun("sweep " + source("cases/paper_cvca.toml") + " --render -o " + bad.string()));
+  EXPECT_NE(r.code, 0) << r.output;
+  expect_no_output(bad);
 }
 
 TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include <vca/common/bytes.hpp>
 #include <vca/common/csv.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/mesh/model.hpp>
@@ -55,6 +56,13 @@ struct SweepOptions {
   bool error_estimate = false;
   std::size_t error_positions = 3;
   double error_mesh_scale = 0.5;
+  /// Spread the blocks of positions over common::item_runner() (the ranks of an MPI job; issue
+  /// 18). `vca sweep` only: a sweep that is itself one item (a verification candidate) runs on
+  /// its own rank. Under MPI every rank meshes and solves the zero-current field, the blocks are
+  /// handed out, rank 0 gathers the rows (bit for bit: the result is the one-process result) and
+  /// computes the rest (derivatives, the error estimate); the other ranks get a result without
+  /// rows (SweepResult::rows empty) and must not write. keep_solutions is refused with several ranks.
+  bool distribute = false;
 };
 
 /// One row of table.csv: one position at one current. SI (the CSV converts).
@@ -140,6 +148,10 @@ struct SweepResult {
     return rows[current_index * x.size() + x_index];
   }
 };
+
+/// A row as bytes and back, bit for bit (common/bytes.hpp): how rows travel between ranks.
+void write_row_bytes(common::ByteWriter& w, const SweepRow& row);
+SweepRow read_row_bytes(common::ByteReader& r);
 
 /// Run the sweep of @p model. Throws InputError (no coil, moving regions, positions outside the
 /// stroke, bad options) and SolverError/ConvergenceError when the field with the coil's current
