@@ -34,8 +34,8 @@ timed "wall_s 2 ranks x 1 thread" "${mpirun_[@]}" "$vca" -q "${args[@]}" --threa
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 for d in r1t2 r2t1; do
   if diff <(sed 's/,[^,]*$//' "$tmp/r1t1/verification.csv") <(sed 's/,[^,]*$//' "$tmp/$d/verification.csv") > /dev/null &&
-     diff <(grep -v '"wall_s"' "$tmp/r1t1/verify.json") <(grep -v '"wall_s"' "$tmp/$d/verify.json") > /dev/null; then
-    echo "outputs of $d: identical to 1 rank x 1 thread (but wall_s)"
+     diff <(grep -v '"wall_s"\|"threads"' "$tmp/r1t1/verify.json") <(grep -v '"wall_s"\|"threads"' "$tmp/$d/verify.json") > /dev/null; then
+    echo "outputs of $d: identical to 1 rank x 1 thread (but wall_s and verify.json settings.threads)"
   else
     echo "outputs of $d: DIFFER"
   fi

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "cli_fixture.hpp"
 
@@ -12,22 +13,9 @@ using namespace vca::test;
 
 namespace {
 
-std::string text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-/// tolerance.csv without its last column (wall_s).
-std::string csv_without_wall(const std::filesystem::path& p) {
-  std::istringstream in(text(p));
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
-
 /// The paper case with its [tolerance] section replaced by @p section.
 std::filesystem::path paper_with(const std::string& name, const std::string& section) {
-  std::string t = text(source("cases/paper_cvca.toml"));
+  std::string t = read_text(source("cases/paper_cvca.toml"));
   t = t.substr(0, t.find("[tolerance]")) + section;
   const auto dir = fresh_dir(name);
   std::filesystem::create_directories(dir);
@@ -46,7 +34,7 @@ TEST(CliTolerance, WritesTheIssueOutputsTheSameForOneAndTwoThreads) {
   EXPECT_NE(r.output.find("yield"), std::string::npos) << r.output;
   for (const char* f : {"tolerance.csv", "tolerance.json", "histograms.png", "tornado.png"})
     EXPECT_TRUE(std::filesystem::exists(d1 / f)) << f;
-  std::istringstream csv(text(d1 / "tolerance.csv"));
+  std::istringstream csv(read_text(d1 / "tolerance.csv"));
   std::string header, line;
   std::getline(csv, header);
   for (const char* c : {"sample", "d_Br_pct", "d_bh_scale_pct", "d_g_mm", "d_coil_position_mm", "d_r_mm", "I_A",
@@ -70,7 +58,7 @@ TEST(CliTolerance, WritesTheIssueOutputsTheSameForOneAndTwoThreads) {
 
   r = run_vca(args + " --threads 2 -o " + d2.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(csv_without_wall(d1 / "tolerance.csv"), csv_without_wall(d2 / "tolerance.csv"));
+  EXPECT_EQ(csv_without_last_column(d1 / "tolerance.csv"), csv_without_last_column(d2 / "tolerance.csv"));
   auto j2 = read_json(d2 / "tolerance.json");
   auto j1 = j;
   for (auto* x : {&j1, &j2}) {
@@ -78,7 +66,7 @@ TEST(CliTolerance, WritesTheIssueOutputsTheSameForOneAndTwoThreads) {
     (*x)["settings"].erase("threads");
   }
   EXPECT_EQ(j1.dump(), j2.dump());
-  EXPECT_EQ(text(d1 / "tornado.png"), text(d2 / "tornado.png"));
+  EXPECT_EQ(read_text(d1 / "tornado.png"), read_text(d2 / "tornado.png"));
 }
 
 TEST(CliTolerance, BadRequestsExitTwoAndWriteNothing) {
@@ -96,17 +84,17 @@ TEST(CliTolerance, BadRequestsExitTwoAndWriteNothing) {
   r = run_vca("tolerance " + paper_with("cli_tol_none", "").string() + " -o " + dir.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("no [tolerance]"), std::string::npos) << r.output;
-  r = run_vca("tolerance " + paper_with("cli_tol_hc", "[tolerance]\n[tolerance.Hc]\nplus_minus_pct = 1\n").string() +
-              " -o " + dir.string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("Hc"), std::string::npos) << r.output;
-  r = run_vca("tolerance " + paper_with("cli_tol_unit", "[tolerance]\n[tolerance.Br]\nplus_minus_mm = 1\n").string() +
-              " -o " + dir.string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("plus_minus_pct"), std::string::npos) << r.output;
-  r = run_vca("tolerance " + paper_with("cli_tol_big", "[tolerance]\n[tolerance.g]\nplus_minus_mm = 2\n").string() +
-              " -o " + dir.string());
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("tolerance.g"), std::string::npos) << r.output;
+  // Bad [tolerance] sections: each refused, the message naming the key.
+  const std::pair<const char*, const char*> bad[] = {
+      {"[tolerance]\n[tolerance.Hc]\nplus_minus_pct = 1\n", "Hc"},                 // no such parameter
+      {"[tolerance]\n[tolerance.Br]\nplus_minus_mm = 1\n", "plus_minus_pct"},      // a relative one in mm
+      {"[tolerance]\n[tolerance.g]\nplus_minus_mm = 2\n", "tolerance.g"},          // beyond the clearance
+  };
+  for (std::size_t k = 0; k < std::size(bad); ++k) {
+    r = run_vca("tolerance " + paper_with("cli_tol_bad_case" + std::to_string(k), bad[k].first).string() + " -o " +
+                dir.string());
+    EXPECT_EQ(r.code, 2) << bad[k].first;
+    EXPECT_NE(r.output.find(bad[k].second), std::string::npos) << r.output;
+  }
   expect_no_output(dir);
 }

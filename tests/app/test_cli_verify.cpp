@@ -30,14 +30,7 @@ TEST(CliVerify, CaseDesignAndParetoRowsWriteTheIssueOutputs) {
   const auto front_dir = fresh_dir("cli_verify_front");
   std::filesystem::create_directories(front_dir);
   const auto front = front_dir / "pareto.csv";
-  {
-    std::ofstream f(front);
-    f << "B_g_T,J_A_per_mm2,l_m_mm,l_mm,r_mm,g_mm,r_m_mm,F_N,P_W,i_w_A,V_V,R_ohm,g6_P_minus_P_max_W,"
-         "g7_r_m_minus_r_mm,g7_minus_r_m_mm,g8_c_minus_g_mm,violation,Phi_Wb,x1_mm,x2_mm,x3_mm,R_A_mm,L_A_mm,selected\n"
-         "1.46,6,60,6,15,5,15,15,14,1.8,13,7.5,-26,0,-15,-3,0,0.0009,6.5,4.4,6.5,24.4,79,1\n"
-         "1.2,6,40,4,12,6,12,15,20,2,15,7.5,-20,0,-12,-4,0,0.0006,5.2,3.5,25,21.5,73.2,0\n"
-         "1.0,6,30,3,10,8,10,15,25,2,15,7.5,-15,0,-10,-6,0,0.0004,4.4,2.6,35,20.6,72.4,0\n";
-  }
+  write_small_front(front);
   const auto dir2 = fresh_dir("cli_verify_rows");
   r = run_vca("verify " + source("cases/paper_cvca.toml") + " --pareto " + front.string() +
               " --rows 0,2 --positions 4 --threads 2 -o " + dir2.string());

@@ -9,4 +9,4 @@ vca_add_gtest(test_design
   DEPS vca::design vca::casefile PkgConfig::STB nlohmann_json::nlohmann_json)
 
 # vca verify (issue 12): FEA screening sweeps of constructed candidates (~10 s): label case.
-vca_add_gtest(test_verify SOURCES test_verify.cpp DEPS vca::design vca::casefile LABEL case)
+vca_add_gtest(test_verify SOURCES test_verify.cpp DEPS vca::design vca::casefile vca::test_support LABEL case)

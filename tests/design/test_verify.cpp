@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <vca/casefile/case.hpp>
+#include <vca/test_support/paper_case.hpp>
 #include <vca/design/verify.hpp>
 
 using namespace vca;
@@ -16,10 +17,7 @@ using namespace vca::design;
 
 namespace {
 
-const casefile::Case& paper() {
-  static const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  return c;
-}
+const casefile::Case& paper() { return test::paper_case(); }
 
 VerifyOptions options(unsigned threads = 1) {
   VerifyOptions o = casefile::verify_options(paper());

@@ -19,30 +19,9 @@ std::string mpirun(const std::string& args, const std::string& env = "") {
   return std::string(VCA_MPIEXEC) + " -np 2 --oversubscribe --allow-run-as-root " + env + " " + VCA_EXE + " " + args;
 }
 
-RunResult run(const std::string& cmd) {
-  const std::string log = ::testing::TempDir() + "/vca_mpi_output_" + std::to_string(::getpid()) + ".txt";
-  const int status = std::system((cmd + " > " + log + " 2>&1").c_str());
-  RunResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  r.output.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
-
-std::string text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-/// A CSV without its last column (wall_s), a JSON text without its "wall_s" lines.
-std::string csv_without_wall(const std::filesystem::path& p) {
-  std::istringstream in(text(p));
-  std::string line, out;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
+/// A JSON text without its "wall_s" lines.
 std::string json_without_wall(const std::filesystem::path& p) {
-  std::istringstream in(text(p));
+  std::istringstream in(read_text(p));
   std::string line, out;
   while (std::getline(in, line))
     if (line.find("\"wall_s\"") == std::string::npos) out += line + "\n";
@@ -56,43 +35,35 @@ TEST(Mpi, ToleranceOutputsAreByteIdenticalToOneProcess) {
   const std::string args = "tolerance " + source("cases/paper_cvca.toml") + " --samples 12 --positions 3 --threads 1 -o ";
   auto r = run_vca(args + one.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run(mpirun(args + two.string()));
+  r = run_command(mpirun(args + two.string()));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(csv_without_wall(one / "tolerance.csv"), csv_without_wall(two / "tolerance.csv"));
+  EXPECT_EQ(csv_without_last_column(one / "tolerance.csv"), csv_without_last_column(two / "tolerance.csv"));
   EXPECT_EQ(json_without_wall(one / "tolerance.json"), json_without_wall(two / "tolerance.json"));
-  for (const char* png : {"histograms.png", "tornado.png"}) EXPECT_EQ(text(one / png), text(two / png)) << png;
+  for (const char* png : {"histograms.png", "tornado.png"}) EXPECT_EQ(read_text(one / png), read_text(two / png)) << png;
 }
 
 TEST(Mpi, VerifyOutputsAreByteIdenticalAndAFailedCandidateIsMarked) {
   const auto front_dir = fresh_dir("mpi_front");
   std::filesystem::create_directories(front_dir);
   const auto front = front_dir / "pareto.csv";
-  {
-    // Four rows as vca optimize writes them; row 3 has g = 1.5 mm < c = 2 mm: it cannot be
-    // meshed, wherever it runs.
-    std::ofstream f(front);
-    f << "B_g_T,J_A_per_mm2,l_m_mm,l_mm,r_mm,g_mm,r_m_mm,F_N,P_W,i_w_A,V_V,R_ohm,g6_P_minus_P_max_W,"
-         "g7_r_m_minus_r_mm,g7_minus_r_m_mm,g8_c_minus_g_mm,violation,Phi_Wb,x1_mm,x2_mm,x3_mm,R_A_mm,L_A_mm,selected\n"
-         "1.46,6,60,6,15,5,15,15,14,1.8,13,7.5,-26,0,-15,-3,0,0.0009,6.5,4.4,6.5,24.4,79,1\n"
-         "1.2,6,40,4,12,6,12,15,20,2,15,7.5,-20,0,-12,-4,0,0.0006,5.2,3.5,25,21.5,73.2,0\n"
-         "1.0,6,30,3,10,8,10,15,25,2,15,7.5,-15,0,-10,-6,0,0.0004,4.4,2.6,35,20.6,72.4,0\n"
-         "1.0,6,30,3,10,1.5,10,15,25,2,15,7.5,-15,0,-10,0.5,0,0.0004,4.4,2.6,35,20.6,72.4,0\n";
-  }
+  // The three rows of the small front, and a fourth with g = 1.5 mm < c = 2 mm: it cannot be
+  // meshed, wherever it runs.
+  write_small_front(front, "1.0,6,30,3,10,1.5,10,15,25,2,15,7.5,-15,0,-10,0.5,0,0.0004,4.4,2.6,35,20.6,72.4,0\n");
   const auto one = fresh_dir("mpi_verify_one"), two = fresh_dir("mpi_verify_two");
   const std::string args = "verify " + source("cases/paper_cvca.toml") + " --pareto " + front.string() +
                            " --positions 3 --threads 1 -o ";
   auto r = run_vca(args + one.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run(mpirun(args + two.string()));
+  r = run_command(mpirun(args + two.string()));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(csv_without_wall(one / "verification.csv"), csv_without_wall(two / "verification.csv"));
+  EXPECT_EQ(csv_without_last_column(one / "verification.csv"), csv_without_last_column(two / "verification.csv"));
   EXPECT_EQ(json_without_wall(one / "verify.json"), json_without_wall(two / "verify.json"));
-  EXPECT_EQ(text(one / "verified_front.png"), text(two / "verified_front.png"));
+  EXPECT_EQ(read_text(one / "verified_front.png"), read_text(two / "verified_front.png"));
   for (int k = 0; k < 4; ++k) {
     const auto f = std::filesystem::path("candidates") / std::to_string(k) / "cvca.toml";
-    EXPECT_EQ(text(one / f), text(two / f)) << f;
+    EXPECT_EQ(read_text(one / f), read_text(two / f)) << f;
   }
-  const std::string csv = text(two / "verification.csv");
+  const std::string csv = read_text(two / "verification.csv");
   EXPECT_NE(csv.find(",failed,"), std::string::npos) << csv;  // row 3 marked, the others verified
   EXPECT_EQ(read_json(two / "verify.json")["counts"]["failed"].get<int>(), 1);
   EXPECT_EQ(read_json(two / "verify.json")["counts"]["verified"].get<int>(), 3);
@@ -103,11 +74,11 @@ TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
   const std::string args = "sweep " + source("cases/paper_cvca.toml") + " --threads 1 -o ";
   auto r = run_vca(args + one.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  r = run(mpirun(args + two.string()));
+  r = run_command(mpirun(args + two.string()));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(text(one / "table.csv"), text(two / "table.csv"));
+  EXPECT_EQ(read_text(one / "table.csv"), read_text(two / "table.csv"));
   for (const char* png : {"force.png", "force_constant.png", "inductance.png", "iron_saturation.png", "magnet.png"})
-    EXPECT_EQ(text(one / png), text(two / png)) << png;
+    EXPECT_EQ(read_text(one / png), read_text(two / png)) << png;
   // sweep.json: identical but for the wall and thread times (rank 0's share under MPI).
   auto j1 = read_json(one / "sweep.json"), j2 = read_json(two / "sweep.json");
   for (auto* j : {&j1, &j2}) {
@@ -117,14 +88,14 @@ TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
   EXPECT_EQ(j1.dump(), j2.dump());
   // --render needs every field on one rank: refused before any work.
   const auto bad = fresh_dir("mpi_sweep_render");
-  r = run(mpirun("sweep " + source("cases/paper_cvca.toml") + " --render -o " + bad.string()));
+  r = run_command(mpirun("sweep " + source("cases/paper_cvca.toml") + " --render -o " + bad.string()));
   EXPECT_NE(r.code, 0) << r.output;
   expect_no_output(bad);
 }
 
 TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {
   const auto dir = fresh_dir("mpi_lost");
-  const auto r = run(mpirun("tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3 -o " + dir.string(),
+  const auto r = run_command(mpirun("tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3 -o " + dir.string(),
                             "-x VCA_MPI_TEST_LOSE_RANK=1"));
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("signal"), std::string::npos) << r.output;
@@ -133,7 +104,7 @@ TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {
 
 TEST(Mpi, CommandsThatDoNotDistributeRefuseSeveralRanks) {
   const auto dir = fresh_dir("mpi_sweep");
-  const auto r = run(mpirun("solve " + source("cases/paper_cvca.toml") + " -o " + dir.string()));
+  const auto r = run_command(mpirun("solve " + source("cases/paper_cvca.toml") + " -o " + dir.string()));
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("runs in one process"), std::string::npos) << r.output;
   expect_no_output(dir);

@@ -2,7 +2,7 @@
 add_library(vca_test_support STATIC cases.cpp)
 add_library(vca::test_support ALIAS vca_test_support)
 target_include_directories(vca_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(vca_test_support PUBLIC vca::mesh vca::solver PRIVATE vca::casefile)
+target_link_libraries(vca_test_support PUBLIC vca::mesh vca::solver vca::casefile)
 target_compile_definitions(vca_test_support PRIVATE VCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vca_set_warnings(vca_test_support)
 

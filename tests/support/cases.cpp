@@ -12,3 +12,14 @@ mesh::Problem case_problem(const std::string& rel) {
 }
 
 }  // namespace vca::test
+
+#include <vca/test_support/paper_case.hpp>
+
+namespace vca::test {
+
+const casefile::Case& paper_case() {
+  static const casefile::Case c = casefile::load_case(source_path("cases/paper_cvca.toml"));
+  return c;
+}
+
+}  // namespace vca::test

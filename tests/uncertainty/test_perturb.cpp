@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <vca/casefile/case.hpp>
+#include <vca/test_support/paper_case.hpp>
 #include <vca/common/error.hpp>
 #include <vca/uncertainty/perturb.hpp>
 
@@ -12,10 +13,7 @@ using namespace vca::uncertainty;
 
 namespace {
 
-const casefile::Case& paper() {
-  static const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  return c;
-}
+const casefile::Case& paper() { return test::paper_case(); }
 
 Tolerance tol(Parameter p, double t) {
   Tolerance x;

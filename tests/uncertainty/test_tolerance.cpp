@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include <vca/casefile/case.hpp>
+#include <vca/test_support/paper_case.hpp>
 #include <vca/uncertainty/tolerance.hpp>
 
 using namespace vca;
@@ -20,10 +21,7 @@ using namespace vca::uncertainty;
 
 namespace {
 
-const casefile::Case& paper() {
-  static const casefile::Case c = casefile::load_case(std::string(VCA_SOURCE_DIR) + "/cases/paper_cvca.toml");
-  return c;
-}
+const casefile::Case& paper() { return test::paper_case(); }
 
 /// The paper case with a linear core (mu_r = 1000): everything is linear in the sources.
 design::VerifyOptions linear_options(unsigned threads, std::size_t positions) {

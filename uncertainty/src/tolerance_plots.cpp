@@ -90,9 +90,13 @@ std::vector<unsigned char> histograms_png(const ToleranceAnalysis& a, const Tole
 // each bar with its SRC.
 std::vector<unsigned char> tornado_png(const ToleranceAnalysis& a, const ToleranceStudy& study) {
   const OutputStats& F = a.output("F_min_N");
-  const std::size_t d = F.ranking.size();
+  std::vector<std::size_t> order = F.ranking;  // no fit (too few samples): case order, no bars
+  for (std::size_t k = 0; order.empty() && k < study.spec.tolerances.size(); ++k) order.push_back(k);
+  const std::size_t d = order.size();
   plot::Panel p;
-  p.title = fmt::format("F_min sensitivity (linear fit, R^2 = {:.3f}): change of F_min at -t / +t", F.r2);
+  p.title = F.ranking.empty()
+                ? fmt::format("F_min sensitivity: {} samples are too few for the linear fit", F.n)
+                : fmt::format("F_min sensitivity (linear fit, R^2 = {:.3f}): change of F_min at -t / +t", F.r2);
   p.xlabel = "change of F_min [N]";
   p.ylabel = "tolerances, most influential on top";
   static const plot::Color palette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
@@ -100,7 +104,7 @@ std::vector<unsigned char> tornado_png(const ToleranceAnalysis& a, const Toleran
                                         {188, 189, 34},  {23, 190, 207}, {60, 60, 60}};
   double span = 0;
   for (std::size_t r = 0; r < d; ++r) {
-    const std::size_t k = F.ranking[r];
+    const std::size_t k = order[r];
     const double y = static_cast<double>(d - r);
     const ParameterInfo& i = info(study.spec.tolerances[k].parameter);
     p.series.push_back({fmt::format("{} (SRC {:+.2f})", i.name, F.src[k]),
@@ -109,7 +113,7 @@ std::vector<unsigned char> tornado_png(const ToleranceAnalysis& a, const Toleran
                         palette[r % std::size(palette)],
                         std::clamp(120.0 / static_cast<double>(std::max<std::size_t>(d, 1)), 3.0, 24.0),
                         plot::Style::Line});
-    span = std::max({span, std::abs(F.low[k]), std::abs(F.high[k])});
+    if (std::isfinite(F.low[k])) span = std::max({span, std::abs(F.low[k]), std::abs(F.high[k])});
   }
   if (!(span > 0)) span = 1;
   p.series.push_back({"", {0, 0}, {0.5, static_cast<double>(d) + 0.5}, kGrey, 1.0, plot::Style::Line});

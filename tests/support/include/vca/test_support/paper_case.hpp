@@ -1,0 +1,10 @@
+#pragma once
+// cases/paper_cvca.toml, loaded once per test process (the tests that build candidates, tolerance
+// samples or problems from the paper's design).
+#include <vca/casefile/case.hpp>
+
+namespace vca::test {
+
+const casefile::Case& paper_case();
+
+}  // namespace vca::test
