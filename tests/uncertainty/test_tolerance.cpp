@@ -9,7 +9,9 @@
 // Also: the verdicts do not depend on the thread count (tolerance.csv identical but wall_s).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include <vca/casefile/case.hpp>
@@ -75,9 +77,11 @@ TEST(Tolerance, BrScalesTheForceLinearlyAndRanksFirst) {
   // Per sample: F_min = F0 (1 + d) - d F_c(x*), to the solver's tolerance, plus the shell's
   // effect (bounded by the regression below; in linear iron 0.05 mm of an unsaturated 5 mm
   // shell moves F by well under 1e-3 relative).
+  double worst = 0;
   for (std::size_t i = 1; i <= n; ++i) {
     const double d = st.deviations[i - 1][0];
     EXPECT_NEAR(vs[i].F_min, F0 * (1 + d), std::abs(d) * Fc + 1e-3 * F0) << "sample " << i;
+    worst = std::max(worst, std::abs(vs[i].F_min - F0 * (1 + d)));
   }
   const ToleranceAnalysis a = analyse(st, vs);
   const OutputStats& F = a.output("F_min_N");
@@ -97,6 +101,14 @@ TEST(Tolerance, BrScalesTheForceLinearlyAndRanksFirst) {
     const double q = quantile_levels[k];
     EXPECT_NEAR(F.quantiles[k], F0 * (1 - t + 2 * t * q), 2 * t * F0 / double(n) + t * Fc + 1e-3 * F0) << "q " << q;
   }
+  double worst_q = 0;
+  for (std::size_t k = 0; k < std::size(quantile_levels); ++k)
+    worst_q = std::max(worst_q, std::abs(F.quantiles[k] - F0 * (1 - t + 2 * t * quantile_levels[k])));
+  // The figures of docs/validation.md ("Tolerance analysis").
+  std::printf("F0 = %.4f N, F_c max = %.4f N, max |F_min - F0 (1 + d)| = %.2e N, SRC Br = %.5f, SRC x2 = %.2e, "
+              "R^2 = %.6f, max quantile error %.4f N (bound %.4f N), std %.4f N (analytic %.4f N)\n",
+              F0, Fc, worst, F.src[0], F.src[1], F.r2, worst_q, 2 * t * F0 / double(n) + t * Fc + 1e-3 * F0, F.std,
+              F0 * t / std::sqrt(3.0));
   EXPECT_NEAR(F.mean, F0, t * F0 / double(n) + t * Fc + 1e-3 * F0);
   // The analytic standard deviation of F0 U(-t, t): F0 t / sqrt 3.
   EXPECT_NEAR(F.std, F0 * t / std::sqrt(3.0), 0.1 * F0 * t / std::sqrt(3.0));
