@@ -73,8 +73,10 @@ int run_tolerance(const ToleranceRequest& rq) {
                                          spec.samples, spec.positions, cpu_s / 3600, uncertainty::max_cpu_s / 3600));
   const uncertainty::ToleranceStudy study = uncertainty::plan_tolerance(s, *c.model.cvca, o.materials, spec, c.file.string());
   const int ranks = common::item_runner().ranks();
-  common::log::info("tolerance: {} samples + nominal x {} positions, estimated {:.0f} CPU s ({:.0f} s on {} threads x {} "
-                    "ranks)", spec.samples, spec.positions, cpu_s, cpu_s / (threads * ranks), threads, ranks);
+  common::log::info("tolerance: {} samples + nominal x {} positions, estimated {:.0f} CPU s ({})", spec.samples,
+                    spec.positions, cpu_s,
+                    ranks > 1 ? fmt::format("over {} MPI ranks", ranks)
+                              : fmt::format("{:.0f} s on {} threads", cpu_s / threads, threads));
 
   common::Progress bar(fmt::format("tolerance {} samples x {} positions", spec.samples, spec.positions),
                        study.candidates.size());

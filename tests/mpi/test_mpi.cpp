@@ -28,15 +28,20 @@ std::string json_without_wall(const std::filesystem::path& p) {
   return out;
 }
 
+/// `vca ARGS -o ONE` in one process and `mpirun -np 2 vca ARGS -o TWO`; both must succeed.
+void run_both(const std::string& args, const std::filesystem::path& one, const std::filesystem::path& two) {
+  auto r = run_vca(args + one.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = run_command(mpirun(args + two.string()));
+  ASSERT_EQ(r.code, 0) << r.output;
+}
+
 }  // namespace
 
 TEST(Mpi, ToleranceOutputsAreByteIdenticalToOneProcess) {
   const auto one = fresh_dir("mpi_tol_one"), two = fresh_dir("mpi_tol_two");
   const std::string args = "tolerance " + source("cases/paper_cvca.toml") + " --samples 12 --positions 3 --threads 1 -o ";
-  auto r = run_vca(args + one.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = run_command(mpirun(args + two.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_both(args, one, two));
   EXPECT_EQ(csv_without_last_column(one / "tolerance.csv"), csv_without_last_column(two / "tolerance.csv"));
   EXPECT_EQ(json_without_wall(one / "tolerance.json"), json_without_wall(two / "tolerance.json"));
   for (const char* png : {"histograms.png", "tornado.png"}) EXPECT_EQ(read_text(one / png), read_text(two / png)) << png;
@@ -52,10 +57,7 @@ TEST(Mpi, VerifyOutputsAreByteIdenticalAndAFailedCandidateIsMarked) {
   const auto one = fresh_dir("mpi_verify_one"), two = fresh_dir("mpi_verify_two");
   const std::string args = "verify " + source("cases/paper_cvca.toml") + " --pareto " + front.string() +
                            " --positions 3 --threads 1 -o ";
-  auto r = run_vca(args + one.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = run_command(mpirun(args + two.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_both(args, one, two));
   EXPECT_EQ(csv_without_last_column(one / "verification.csv"), csv_without_last_column(two / "verification.csv"));
   EXPECT_EQ(json_without_wall(one / "verify.json"), json_without_wall(two / "verify.json"));
   EXPECT_EQ(read_text(one / "verified_front.png"), read_text(two / "verified_front.png"));
@@ -72,10 +74,7 @@ TEST(Mpi, VerifyOutputsAreByteIdenticalAndAFailedCandidateIsMarked) {
 TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
   const auto one = fresh_dir("mpi_sweep_one"), two = fresh_dir("mpi_sweep_two");
   const std::string args = "sweep " + source("cases/paper_cvca.toml") + " --threads 1 -o ";
-  auto r = run_vca(args + one.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = run_command(mpirun(args + two.string()));
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_NO_FATAL_FAILURE(run_both(args, one, two));
   EXPECT_EQ(read_text(one / "table.csv"), read_text(two / "table.csv"));
   for (const char* png : {"force.png", "force_constant.png", "inductance.png", "iron_saturation.png", "magnet.png"})
     EXPECT_EQ(read_text(one / png), read_text(two / png)) << png;
@@ -88,7 +87,7 @@ TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
   EXPECT_EQ(j1.dump(), j2.dump());
   // --render needs every field on one rank: refused before any work.
   const auto bad = fresh_dir("mpi_sweep_render");
-  r = run_command(mpirun("sweep " + source("cases/paper_cvca.toml") + " --render -o " + bad.string()));
+  const auto r = run_command(mpirun("sweep " + source("cases/paper_cvca.toml") + " --render -o " + bad.string()));
   EXPECT_NE(r.code, 0) << r.output;
   expect_no_output(bad);
 }
