@@ -2,7 +2,8 @@
 // every rank (rank 0 included) works on its own threads. docs/performance.md "MPI" has the cost
 // model, docs/theory.md 7.6 the protocol.
 //
-// Protocol (tags below), all messages point to point with rank 0:
+// Protocol (message kinds below; the tag also carries the run's number), all messages point to
+// point with rank 0:
 //   worker -> 0  kRequest  u64 capacity c (the worker's free threads)
 //   0 -> worker  kAssign   up to c u64 item indices; none = no items left (the worker's run() ends)
 //   worker -> 0  kResult   u64 index, then the item's bytes
@@ -42,7 +43,13 @@ namespace vca::parallel {
 
 namespace {
 
-enum Tag : int { kRequest = 1801, kAssign = 1802, kResult = 1803, kFailure = 1804 };
+enum Kind : int { kRequest = 0, kAssign = 1, kResult = 2, kFailure = 3 };
+
+/// The tag of a message of @p kind in run number @p epoch. Every rank calls run() the same number
+/// of times (each call is collective), so the epochs agree; a new tag per run keeps a worker's
+/// first request of the next run from being read by rank 0 while it still finishes this one.
+/// MPI guarantees tags up to 32767: 8000 epochs x 4 kinds, reused cyclically.
+int tag(Kind kind, std::uint64_t epoch) { return 100 + 4 * static_cast<int>(epoch % 8000) + kind; }
 
 std::string with_index(std::uint64_t i, const std::string& bytes) {
   std::string m(sizeof i, '\0');
@@ -73,6 +80,7 @@ class MpiRunner final : public common::ItemRunner {
   std::vector<std::string> run(std::size_t n, const common::ItemWork& work, unsigned threads,
                                const std::function<void(std::size_t)>& on_done) override {
     const unsigned t = threads ? threads : threads_;
+    ++epoch_;
     if (rank_ == 0) return run_root(n, work, t, on_done);
     run_worker(work, t);
     return {};
@@ -96,6 +104,21 @@ class MpiRunner final : public common::ItemRunner {
       return idx;
     };
     std::vector<std::thread> pool;
+    // Whatever leaves this function, the threads are stopped (no more items) and joined first.
+    struct Join {
+      std::vector<std::thread>& pool;
+      std::mutex& mutex;
+      std::size_t& next;
+      std::size_t n;
+      ~Join() {
+        {
+          std::lock_guard lock(mutex);
+          next = n;
+        }
+        for (auto& th : pool)
+          if (th.joinable()) th.join();
+      }
+    } join{pool, mutex, next, n};
     for (unsigned k = 0; k < t; ++k)
       pool.emplace_back([&] {
         for (;;) {
@@ -120,27 +143,31 @@ class MpiRunner final : public common::ItemRunner {
     while (done.load() < n || stopped < size_ - 1) {
       int flag = 0;
       MPI_Status st;
-      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+      for (Kind k : {kRequest, kResult, kFailure}) {
+        MPI_Iprobe(MPI_ANY_SOURCE, tag(k, epoch_), MPI_COMM_WORLD, &flag, &st);
+        if (flag) break;
+      }
       if (!flag) {
         // Idle: a short sleep keeps the polling thread off the cores the items need; 0.2 ms is
         // small against an item (a screening sweep: ~1 s).
         std::this_thread::sleep_for(std::chrono::microseconds(200));
         continue;
       }
-      if (st.MPI_TAG == kRequest) {
+      if (st.MPI_TAG == tag(kRequest, epoch_)) {
         std::uint64_t cap = 0;
-        MPI_Recv(&cap, 1, MPI_UINT64_T, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Recv(&cap, 1, MPI_UINT64_T, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         const auto idx = take(cap);
-        MPI_Send(idx.data(), static_cast<int>(idx.size()), MPI_UINT64_T, st.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
+        MPI_Send(idx.data(), static_cast<int>(idx.size()), MPI_UINT64_T, st.MPI_SOURCE, tag(kAssign, epoch_),
+                 MPI_COMM_WORLD);
         if (idx.empty()) ++stopped;
-      } else if (st.MPI_TAG == kResult || st.MPI_TAG == kFailure) {
+      } else {
         int count = 0;
         MPI_Get_count(&st, MPI_BYTE, &count);
         std::string m(static_cast<std::size_t>(count), '\0');
         MPI_Recv(m.data(), count, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         std::uint64_t i = 0;
         std::memcpy(&i, m.data(), sizeof i);
-        if (st.MPI_TAG == kFailure && remote_error.empty())
+        if (st.MPI_TAG == tag(kFailure, epoch_) && remote_error.empty())
           remote_error = fmt::format("rank {}, item {}: {}", st.MPI_SOURCE, i, m.substr(sizeof i));
         {
           std::lock_guard lock(mutex);
@@ -148,8 +175,6 @@ class MpiRunner final : public common::ItemRunner {
         }
         if (on_done) on_done(i);
         ++done;
-      } else {
-        throw std::runtime_error(fmt::format("MPI runner: unexpected message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
       }
     }
     for (auto& th : pool) th.join();
@@ -163,13 +188,13 @@ class MpiRunner final : public common::ItemRunner {
   void run_worker(const common::ItemWork& work, unsigned t) {
     for (bool first = true;; first = false) {
       const std::uint64_t cap = t;
-      MPI_Send(&cap, 1, MPI_UINT64_T, 0, kRequest, MPI_COMM_WORLD);
+      MPI_Send(&cap, 1, MPI_UINT64_T, 0, tag(kRequest, epoch_), MPI_COMM_WORLD);
       MPI_Status st;
-      MPI_Probe(0, kAssign, MPI_COMM_WORLD, &st);
+      MPI_Probe(0, tag(kAssign, epoch_), MPI_COMM_WORLD, &st);
       int count = 0;
       MPI_Get_count(&st, MPI_UINT64_T, &count);
       std::vector<std::uint64_t> idx(static_cast<std::size_t>(count));
-      MPI_Recv(idx.data(), count, MPI_UINT64_T, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Recv(idx.data(), count, MPI_UINT64_T, 0, tag(kAssign, epoch_), MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (idx.empty()) return;
       if (first) maybe_lose_this_rank(rank_);
       std::vector<std::string> res(idx.size());
@@ -187,13 +212,14 @@ class MpiRunner final : public common::ItemRunner {
           },
           t);
       for (std::size_t k = 0; k < idx.size(); ++k)
-        if (failure[k].empty()) send_bytes(with_index(idx[k], res[k]), kResult);
-        else send_bytes(with_index(idx[k], failure[k]), kFailure);
+        if (failure[k].empty()) send_bytes(with_index(idx[k], res[k]), tag(kResult, epoch_));
+        else send_bytes(with_index(idx[k], failure[k]), tag(kFailure, epoch_));
     }
   }
 
   int rank_, size_;
   unsigned threads_;
+  std::uint64_t epoch_ = 0;  ///< run() calls so far (the same on every rank)
 };
 
 bool launched_by_mpi() {

@@ -6,3 +6,13 @@ if(VCA_MPI)
   target_compile_definitions(test_mpi PRIVATE VCA_EXE="$<TARGET_FILE:vca>" VCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_mpi vca)
 endif()
+
+# The runner alone: results in order and complete, both ranks used, a failed item rethrown.
+if(VCA_MPI)
+  add_executable(mpi_runner_check mpi_runner_check.cpp)
+  target_link_libraries(mpi_runner_check PRIVATE vca::parallel)
+  vca_set_warnings(mpi_runner_check)
+  add_test(NAME mpi.runner COMMAND ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe --allow-run-as-root
+                                   $<TARGET_FILE:mpi_runner_check>)
+  set_tests_properties(mpi.runner PROPERTIES LABELS mpi TIMEOUT 60)
+endif()
