@@ -42,9 +42,13 @@ void register_verify(CLI::App& app, Action& action) {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
       if (o->currents) o->rq.currents = parse_number_list(*o->currents, "--currents");
+      // Under MPI only rank 0 writes (and stages: a lost worker leaves no staging directory).
+      if (!common::item_runner().root()) {
+        compute_verify_stage(c, o->rq);
+        return common::exit_ok;
+      }
       common::OutputDir out(o->out);
       const VerifyRun run = run_verify_stage(c, o->rq, out, "");
-      if (!common::item_runner().root()) return common::exit_ok;  // an MPI worker rank: rank 0 writes
       for (std::size_t k = 0; k < run.candidates.size(); ++k) {
         const auto& v = run.verdicts[k];
         fmt::print("{:>8} {}{}: {}{}\n", run.candidates[k].label, v.pass ? "PASS" : "FAIL",

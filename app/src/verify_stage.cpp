@@ -29,7 +29,7 @@ design::VerifyOptions verify_options(const casefile::Case& c, const VerifyReques
   return o;
 }
 
-VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, common::OutputDir& out, const std::string& prefix) {
+VerifyRun compute_verify_stage(const casefile::Case& c, const VerifyRequest& rq) {
   const auto t0 = std::chrono::steady_clock::now();
   const design::DesignSettings s = casefile::design_settings(c);
   const design::VerifyOptions o = verify_options(c, rq);
@@ -54,7 +54,7 @@ VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, com
                run.candidates.size());
   run.verdicts = design::verify_candidates(s, run.candidates, o, [&](std::size_t) { bar.tick(); });
   bar.done();
-  if (!common::item_runner().root()) return run;  // an MPI worker rank: rank 0 writes
+  if (!common::item_runner().root()) return run;  // an MPI worker rank: only rank 0 has the verdicts
   for (const auto& v : run.verdicts) {
     run.verified += v.status != "failed" ? 1 : 0;
     run.passed += v.pass ? 1 : 0;
@@ -62,7 +62,14 @@ VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, com
   run.recommended = design::recommend(s, run.candidates, run.verdicts);
   if (!run.recommended) run.closest = design::closest_to_passing(run.verdicts);
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
 
+void write_verify_stage(const casefile::Case& c, const VerifyRequest& rq, const VerifyRun& run,
+                        common::OutputDir& out, const std::string& prefix) {
+  const design::VerifyOptions o = verify_options(c, rq);
+  std::vector<design::ParetoCsvRow> front;
+  if (!rq.pareto.empty()) front = design::read_pareto_csv(rq.pareto);
   out.write_text(prefix + "verification.csv", design::verification_csv_text(run.candidates, run.verdicts));
   design::VerifySummaryInput in;
   in.case_name = c.name();
@@ -92,6 +99,11 @@ VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, com
     if (rq.keep && run.verdicts[k].sweep)
       postproc::write_sweep_outputs(out, dir, *run.verdicts[k].sweep);
   }
+}
+
+VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, common::OutputDir& out, const std::string& prefix) {
+  VerifyRun run = compute_verify_stage(c, rq);
+  if (common::item_runner().root()) write_verify_stage(c, rq, run, out, prefix);
   return run;
 }
 

@@ -33,7 +33,13 @@ struct VerifyRun {
 /// currents, threads and keep; InputError for bad values.
 design::VerifyOptions verify_options(const casefile::Case& c, const VerifyRequest& rq);
 
-/// Run the verification and stage its outputs under @p prefix (the caller commits).
+/// The verification without its outputs: candidates, verdicts, recommendation. Under MPI only
+/// rank 0's result is complete (the other ranks only work: their verdicts are empty).
+VerifyRun compute_verify_stage(const casefile::Case& c, const VerifyRequest& rq);
+/// Stage the outputs of @p run under @p prefix (the caller commits).
+void write_verify_stage(const casefile::Case& c, const VerifyRequest& rq, const VerifyRun& run,
+                        common::OutputDir& out, const std::string& prefix);
+/// Both: run the verification and stage its outputs under @p prefix (the caller commits).
 VerifyRun run_verify_stage(const casefile::Case& c, const VerifyRequest& rq, common::OutputDir& out, const std::string& prefix);
 
 }  // namespace vca::app

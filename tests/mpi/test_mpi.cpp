@@ -93,12 +93,15 @@ TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
 }
 
 TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {
-  const auto dir = fresh_dir("mpi_lost");
-  const auto r = run_command(mpirun("tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3 -o " + dir.string(),
-                            "-x VCA_MPI_TEST_LOSE_RANK=1"));
-  EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("signal"), std::string::npos) << r.output;
-  expect_no_output(dir);
+  // Rank 1 dies on its first item (as a node would): for a tolerance study and a verification.
+  for (const std::string& cmd : {"tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3",
+                                "verify " + source("cases/paper_cvca.toml") + " --positions 3"}) {
+    const auto dir = fresh_dir("mpi_lost");
+    const auto r = run_command(mpirun(cmd + " -o " + dir.string(), "-x VCA_MPI_TEST_LOSE_RANK=1"));
+    EXPECT_NE(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("signal"), std::string::npos) << r.output;
+    expect_no_output(dir);  // neither the directory nor a staging directory of any rank
+  }
 }
 
 TEST(Mpi, CommandsThatDoNotDistributeRefuseSeveralRanks) {
