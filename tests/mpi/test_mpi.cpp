@@ -93,9 +93,15 @@ TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
 }
 
 TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {
-  // Rank 1 dies on its first item (as a node would): for a tolerance study and a verification.
-  for (const std::string& cmd : {"tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3",
-                                "verify " + source("cases/paper_cvca.toml") + " --positions 3"}) {
+  // Rank 1 dies on its first item (as a node would): for a tolerance study and a verification
+  // of three candidates (one thread per rank, so that rank 1 gets items).
+  const auto front_dir = fresh_dir("mpi_lost_front");
+  std::filesystem::create_directories(front_dir);
+  write_small_front(front_dir / "pareto.csv");
+  for (const std::string& cmd :
+       {"tolerance " + source("cases/paper_cvca.toml") + " --samples 8 --positions 3 --threads 1",
+        "verify " + source("cases/paper_cvca.toml") + " --pareto " + (front_dir / "pareto.csv").string() +
+            " --positions 3 --threads 1"}) {
     const auto dir = fresh_dir("mpi_lost");
     const auto r = run_command(mpirun(cmd + " -o " + dir.string(), "-x VCA_MPI_TEST_LOSE_RANK=1"));
     EXPECT_NE(r.code, 0) << r.output;
