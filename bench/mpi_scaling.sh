@@ -67,7 +67,9 @@ front = [c[i % len(c)] for i in range(918)]  # the paper's whole front: 918 desi
 for name, items in (("50 candidates", c), ("918 candidates (whole front)", front)):
     for R in (2, 64, 512):
         m = makespan(items, R, startup)
+        lpt = makespan(sorted(items, reverse=True), R, startup)  # costliest first (not implemented)
         print(f"{name}, {R} ranks: makespan {m:.1f} s, efficiency {sum(items) / (R * m):.2f} "
-              f"(bound W/R + c_max = {sum(items) / R + max(items):.1f} s)")
+              f"(bound W/R + c_max = {sum(items) / R + max(items):.1f} s); costliest first: {lpt:.1f} s, "
+              f"efficiency {sum(items) / (R * lpt):.2f}")
 print(f"startup + gather overhead of the 2-rank run (measured - replayed): {startup:.2f} s")
 PY
