@@ -19,18 +19,21 @@ mpirun_=(mpirun -np 2 --oversubscribe --allow-run-as-root)
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), load $(cut -d' ' -f1-3 /proc/loadavg)"
 "$vca" -q optimize cases/paper_cvca.toml -o "$tmp/opt"
 args=(verify cases/paper_cvca.toml --pareto "$tmp/opt/pareto.csv" --rows "spread:$K" --positions "$P")
-timed() {  # label, command...
+timed() {  # label, command... -> "wall_s LABEL SECONDS"
   local label=$1
   shift
   local t0 t1
   t0=$(date +%s.%N)
   "$@" > /dev/null
   t1=$(date +%s.%N)
-  echo "$label $(echo "$t1 - $t0" | bc)"
+  echo "wall_s $label $(echo "$t1 - $t0" | bc)"
 }
-timed "wall_s 1 rank x 1 thread " "$vca" -q "${args[@]}" --threads 1 -o "$tmp/r1t1" | tee "$tmp/times"
-timed "wall_s 1 rank x 2 threads" "$vca" -q "${args[@]}" --threads 2 -o "$tmp/r1t2" | tee -a "$tmp/times"
-timed "wall_s 2 ranks x 1 thread" "${mpirun_[@]}" "$vca" -q "${args[@]}" --threads 1 -o "$tmp/r2t1" | tee -a "$tmp/times"
+timed "1 rank x 1 thread" "$vca" -q "${args[@]}" --threads 1 -o "$tmp/r1t1" | tee "$tmp/times"
+timed "1 rank x 2 threads" "$vca" -q "${args[@]}" --threads 2 -o "$tmp/r1t2" | tee -a "$tmp/times"
+timed "2 ranks x 1 thread" "${mpirun_[@]}" "$vca" -q "${args[@]}" --threads 1 -o "$tmp/r2t1" | tee -a "$tmp/times"
+# Launch overhead: the same one-candidate, two-position job in one process and on 2 ranks.
+timed "launch 1 rank" "$vca" -q verify cases/paper_cvca.toml --positions 2 -o "$tmp/s1" | tee -a "$tmp/times"
+timed "launch 2 ranks" "${mpirun_[@]}" "$vca" -q verify cases/paper_cvca.toml --positions 2 -o "$tmp/s2" | tee -a "$tmp/times"
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 for d in r1t2 r2t1; do
   if diff <(sed 's/,[^,]*$//' "$tmp/r1t1/verification.csv") <(sed 's/,[^,]*$//' "$tmp/$d/verification.csv") > /dev/null &&
@@ -62,14 +65,14 @@ def makespan(costs, ranks, startup=0.0, per_item=0.0):
         heapq.heappush(idle, heapq.heappop(idle) + x + per_item)
     return max(idle)
 
-startup = max(0.0, t["2 ranks x 1 thread"] - makespan(c, 2))  # launch + case load + gather, measured
+startup = max(0.0, t["launch 2 ranks"] - t["launch 1 rank"])  # mpirun, MPI_Init, every rank reading the case
 front = [c[i % len(c)] for i in range(918)]  # the paper's whole front: 918 designs, the measured costs cycled
-for name, items in (("50 candidates", c), ("918 candidates (whole front)", front)):
+for name, items in ((f"{len(c)} candidates", c), ("918 candidates (whole front)", front)):
     for R in (2, 64, 512):
         m = makespan(items, R, startup)
         lpt = makespan(sorted(items, reverse=True), R, startup)  # costliest first (not implemented)
         print(f"{name}, {R} ranks: makespan {m:.1f} s, efficiency {sum(items) / (R * m):.2f} "
-              f"(bound W/R + c_max = {sum(items) / R + max(items):.1f} s); costliest first: {lpt:.1f} s, "
+              f"(bound T_start + W/R + c_max = {startup + sum(items) / R + max(items):.1f} s); costliest first: {lpt:.1f} s, "
               f"efficiency {sum(items) / (R * lpt):.2f}")
-print(f"startup + gather overhead of the 2-rank run (measured - replayed): {startup:.2f} s")
+print(f"launch overhead of 2 ranks (measured, used as the start-up of every replay): {startup:.2f} s")
 PY
