@@ -8,6 +8,7 @@
 
 #include <vca/casefile/case.hpp>
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/output_dir.hpp>
 #include <vca/common/units.hpp>
 
@@ -41,6 +42,11 @@ void register_verify(CLI::App& app, Action& action) {
     action = [o] {
       const casefile::Case c = casefile::load_case(o->case_file);
       if (o->currents) o->rq.currents = parse_number_list(*o->currents, "--currents");
+      // Under MPI only rank 0 writes (and stages: a lost worker leaves no staging directory).
+      if (!common::item_runner().root()) {
+        compute_verify_stage(c, o->rq);
+        return common::exit_ok;
+      }
       common::OutputDir out(o->out);
       const VerifyRun run = run_verify_stage(c, o->rq, out, "");
       for (std::size_t k = 0; k < run.candidates.size(); ++k) {

@@ -3,6 +3,7 @@
 // of the parsed document strictly (finish(): unknown keys are errors) and returns SI structs.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <toml++/toml.h>
@@ -37,6 +38,8 @@ design::DesignSettings read_design(const toml::table& root, const std::string& f
                                    const mesh::CvcaParams* cvca);
 /// [refine] (absent: every default).
 design::RefineOptions read_refine(const toml::table& root, const std::string& file);
+/// [tolerance] (absent: nullopt).
+std::optional<uncertainty::ToleranceSpec> read_tolerance(const toml::table& root, const std::string& file);
 /// [dynamics] (absent: the paper's defaults). The coil diameter comes from @p cvca (2 x outer
 /// coil radius) if given, else from dynamics.thermal.coil_diameter_mm. Relative paths are resolved
 /// against the case file's folder.

@@ -1,5 +1,7 @@
 // run_moving_sweep: a sweep that moves regions (docs/theory.md (T3.20)).
+#include <vca/common/bytes.hpp>
 #include <vca/common/error.hpp>
+#include <vca/common/item_runner.hpp>
 #include <vca/common/log.hpp>
 #include <vca/common/parallel.hpp>
 #include <vca/common/progress.hpp>
@@ -7,6 +9,7 @@
 #include <vca/postproc/body_force.hpp>
 #include <vca/postproc/force.hpp>
 #include <vca/postproc/solve_at.hpp>
+#include <vca/mesh/mesher.hpp>
 #include <vca/postproc/sweep.hpp>
 #include <vca/solver/blas_info.hpp>
 
@@ -80,9 +83,7 @@ SweepResult run_moving_sweep(const mesh::Model& c, const SweepOptions& options) 
   BodyForceOptions bo_detent = bo;
   bo_detent.virtual_work = false;
 
-  common::parallel_for(
-      nx * nI,
-      [&](std::size_t job) {
+  const auto run_job = [&](std::size_t job) {
         const std::size_t k = job / nx, i = job % nx;
         const double x = res.x[i], I = res.currents[k];
         SolveAtOptions o;
@@ -119,8 +120,39 @@ SweepResult run_moving_sweep(const mesh::Model& c, const SweepOptions& options) 
         }
         res.rows[job] = std::move(row);
         progress.tick();
-      },
-      threads);
+  };
+  common::ItemRunner& runner = common::item_runner();
+  if (options.distribute && runner.ranks() > 1) {
+    // Issue 18: the positions over the ranks (each is independent); rows come back as bytes.
+    const std::vector<std::string> bytes = runner.run(
+        nx * nI,
+        [&](std::size_t job) {
+          run_job(job);
+          common::ByteWriter w;
+          write_row_bytes(w, res.rows[job]);
+          return w.take();
+        },
+        threads, {});
+    if (!runner.root()) {
+      res.rows.clear();  // rank 0 holds the rows
+      return res;
+    }
+    for (std::size_t job = 0; job < bytes.size(); ++job) {
+      common::ByteReader rd(bytes[job]);
+      res.rows[job] = read_row_bytes(rd);
+    }
+    if (!meshes.front()) {
+      // The first position ran on another rank: its mesh again here (for sweep.json), ~10 ms.
+      mesh::Problem p0 = setup.problem(res.x.front(), 0.0);
+      solver::apply_order(options.solver, p0);
+      meshes.front() = std::make_shared<mesh::TriMesh>(mesh::generate_mesh(p0));
+      const solver::MagnetostaticSolver sv(p0, *meshes.front(), options.solver);
+      dofs.front() = sv.dofs();
+      linear.front() = sv.linear_solver_description();
+    }
+  } else {
+    common::parallel_for(nx * nI, run_job, threads);
+  }
   progress.done();
   res.threads = std::min<unsigned>(threads, static_cast<unsigned>(nx * nI));
   res.blocks = nx * nI;

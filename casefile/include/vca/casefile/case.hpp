@@ -25,6 +25,7 @@
 #include <vca/postproc/sweep_plots.hpp>
 #include <vca/render/plot.hpp>
 #include <vca/solver/solver_options.hpp>
+#include <vca/uncertainty/tolerance_spec.hpp>
 
 namespace vca::casefile {
 
@@ -63,6 +64,7 @@ struct Case {
   std::optional<dynamics::DynamicsParams> dynamics;  ///< [dynamics], if the case has one
   std::optional<design::RefineOptions> refine;       ///< [refine], if the case has one (`vca refine`)
   std::vector<std::string> overrides;    ///< the `--set` overrides applied to the file
+  std::optional<uncertainty::ToleranceSpec> tolerance;  ///< [tolerance], if the case has one
 
   const std::string& name() const { return model.name; }
   double default_x() const { return model.default_x(); }

@@ -1,5 +1,6 @@
 #pragma once
-// cases/paper_cvca.toml loaded once per test process (the design tests' common input).
+// cases/paper_cvca.toml, loaded once per test process (the tests that build candidates, tolerance
+// samples or problems from the paper's design).
 #include <vca/casefile/case.hpp>
 
 namespace vca::test {
