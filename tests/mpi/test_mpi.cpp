@@ -92,6 +92,18 @@ TEST(Mpi, SweepTableIsByteIdenticalToOneProcess) {
   expect_no_output(bad);
 }
 
+// Issue 19: a sweep that moves regions (a mesh per position) distributes its positions: the
+// table, with the moving body's forces, is byte-identical to one process.
+TEST(Mpi, MovingMagnetSweepTableIsByteIdenticalToOneProcess) {
+  const auto one = fresh_dir("mpi_moving_one"), two = fresh_dir("mpi_moving_two");
+  ASSERT_NO_FATAL_FAILURE(run_both("sweep " + source("cases/examples/moving_magnet.toml") + " --threads 1 -o ", one, two));
+  EXPECT_EQ(read_text(one / "table.csv"), read_text(two / "table.csv"));
+  auto j1 = read_json(one / "sweep.json"), j2 = read_json(two / "sweep.json");
+  for (auto* j : {&j1, &j2})
+    for (const char* k : {"wall_s", "timings_s", "per_position_ms"}) j->erase(k);
+  EXPECT_EQ(j1.dump(), j2.dump());
+}
+
 TEST(Mpi, ALostRankEndsTheJobWithAnErrorAndNothingWritten) {
   // Rank 1 dies on its first item (as a node would): for a tolerance study and a verification
   // of three candidates (one thread per rank, so that rank 1 gets items).
