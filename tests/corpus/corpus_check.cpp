@@ -9,8 +9,9 @@
 // delete a line, duplicate it, misspell its key, replace its value by a hostile one (nan, inf, 0,
 // -1, 1e308, 1e-300, a string, an empty array, ...), scale a number by 1e-6 ... 1e6, truncate the
 // file, insert garbage or a hostile [mesh] section, or give a hostile --x on the command line.
+// Beside them --designs random valid [cvca] designs, which must solve (exit 0) by the same rules.
 //
-//   corpus_check --vca PATH --cases DIR --work DIR [--count N] [--seed S] [--jobs J] [--timeout T]
+//   corpus_check --vca PATH --cases DIR --work DIR [--count N] [--designs D] [--seed S] [--jobs J] [--timeout T]
 //                [--keep] [--list]
 // Exit 0 if every mutant obeys the rules, 1 otherwise (each violation printed with the mutant's
 // case file kept under --work for replay, and the command line to rerun it).
@@ -26,6 +27,7 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -47,6 +49,7 @@ namespace {
 struct Options {
   std::string vca, cases, work;
   int count = 200;
+  int designs = 24;  ///< random valid [cvca] designs beside the mutants
   unsigned long long seed = 13;
   int jobs = 2;
   double timeout_s = 60;
@@ -118,6 +121,7 @@ struct Mutant {
   std::string command;  ///< mesh | solve
   std::vector<std::string> extra_args;
   std::string what;  ///< the mutations, in words
+  bool must_solve = false;  ///< a random valid design: exit 0 required
 };
 
 std::string mutate_once(Rng& rng, std::vector<std::string>& lines, std::vector<std::string>& extra) {
@@ -226,6 +230,45 @@ std::vector<Mutant> generate(const Options& o, const std::vector<std::pair<std::
   return out;
 }
 
+/// A uniform number in [lo, hi] rounded to 0.01 (from the raw generator: portable).
+double uniform(Rng& rng, double lo, double hi) {
+  return std::round((lo + (hi - lo) * static_cast<double>(rng.below(1000001)) / 1e6) * 100) / 100;
+}
+
+/// @p n random valid [cvca] designs (issue 13: the campaign's 220 random designs, standing): every
+/// parameter in a range of real voice-coil actuators, the constraints of CvcaParams::validate
+/// met by construction (r_m <= r, g > c, s <= x3 + l_m), so each must solve (exit 0).
+std::vector<Mutant> random_designs(Rng& rng, int n) {
+  std::vector<Mutant> out;
+  for (int k = 0; k < n; ++k) {
+    const double r = uniform(rng, 3, 30), g = uniform(rng, 2.5, 15), l_m = uniform(rng, 8, 90), l = uniform(rng, 1, 12);
+    const double r_m = rng.chance(50) ? r : uniform(rng, 0.5 * r, r);
+    const double x1 = uniform(rng, 1.5, 10), x2 = uniform(rng, 1.5, 10), x3 = uniform(rng, 1.5, 10);
+    const double s = std::max(0.5, std::floor(uniform(rng, 0.2, 0.95) * (x3 + l_m) * 100) / 100);
+    const double J = uniform(rng, 0.5, 8);
+    const int N = 100 + static_cast<int>(rng.below(900));
+    Mutant m;
+    m.base = "random design";
+    m.command = "solve";
+    m.must_solve = true;
+    m.text = "[case]\nname = \"random_design\"\n\n[cvca]\n";
+    for (const auto& [key, v] : std::vector<std::pair<std::string, double>>{
+             {"r_mm", r}, {"g_mm", g}, {"r_m_mm", r_m}, {"l_m_mm", l_m}, {"l_mm", l}, {"c_mm", 2}, {"s_mm", s},
+             {"J_A_per_mm2", J}, {"x1_mm", x1}, {"x2_mm", x2}, {"x3_mm", x3}, {"x_mm", 0}}) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%s = %.2f\n", key.c_str(), v);
+      m.text += buf;
+    }
+    m.text += "N = " + std::to_string(N) + "\ncore_material = \"steel_1010\"\nmagnet_material = \"ndfeb_n42\"\n"
+              "coil_material = \"copper\"\nmagnetisation = \"" + std::string(rng.chance(50) ? "-z" : "+z") + "\"\n";
+    char what[160];
+    std::snprintf(what, sizeof what, "random design r %.2f g %.2f r_m %.2f l_m %.2f l %.2f s %.2f", r, g, r_m, l_m, l, s);
+    m.what = what;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 struct Outcome {
   int exit_code = -1;  ///< -1: killed by a signal
   int signal = 0;
@@ -325,6 +368,7 @@ void check(const Mutant& m, const fs::path& dir, const fs::path& out, Outcome& r
   else if (r.exit_code != 0 && r.exit_code != 2 && r.exit_code != 3)
     r.violations.push_back("exit code " + std::to_string(r.exit_code));
   if (r.timed_out || r.signal) return;
+  if (m.must_solve && r.exit_code != 0) r.violations.push_back("a valid design did not solve: exit " + std::to_string(r.exit_code));
   if (r.exit_code != 0) {
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string n = e.path().filename().string();
@@ -344,7 +388,6 @@ void check(const Mutant& m, const fs::path& dir, const fs::path& out, Outcome& r
     const std::string t = non_finite_token(text);
     if (!t.empty()) r.violations.push_back("'" + t + "' in " + e.path().filename().string() + " on exit 0");
   }
-  (void)m;
 }
 
 int usage(const char* why) {
@@ -364,6 +407,7 @@ int main(int argc, char** argv) {
     else if (a == "--cases") o.cases = next();
     else if (a == "--work") o.work = next();
     else if (a == "--count") o.count = std::atoi(next().c_str());
+    else if (a == "--designs") o.designs = std::atoi(next().c_str());
     else if (a == "--seed") o.seed = std::strtoull(next().c_str(), nullptr, 10);
     else if (a == "--jobs") o.jobs = std::max(1, std::atoi(next().c_str()));
     else if (a == "--timeout") o.timeout_s = std::atof(next().c_str());
@@ -385,7 +429,11 @@ int main(int argc, char** argv) {
     bases.emplace_back(fs::relative(f, o.cases).string(), std::string((std::istreambuf_iterator<char>(in)), {}));
   }
   if (bases.empty()) return usage("no case files under --cases");
-  const std::vector<Mutant> mutants = generate(o, bases);
+  std::vector<Mutant> mutants = generate(o, bases);
+  {
+    Rng rng(o.seed + 1);
+    for (auto& d : random_designs(rng, o.designs)) mutants.push_back(std::move(d));
+  }
   if (o.list) {
     for (std::size_t k = 0; k < mutants.size(); ++k)
       std::printf("%4zu %-28s %-5s %s\n", k, mutants[k].base.c_str(), mutants[k].command.c_str(), mutants[k].what.c_str());
