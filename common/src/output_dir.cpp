@@ -105,9 +105,9 @@ std::vector<std::string> files_under(const fs::path& root, const std::set<std::s
 bool orphaned(const std::string& name, const std::string& prefix) {
   if (name.rfind(prefix, 0) != 0) return false;
   const std::string rest = name.substr(prefix.size());
-  const auto dot = rest.find('.');
+  const std::string digits = rest.substr(0, rest.find('.'));
   char* end = nullptr;
-  const long pid = std::strtol(rest.substr(0, dot).c_str(), &end, 10);
+  const long pid = std::strtol(digits.c_str(), &end, 10);
   if (pid <= 0 || end == nullptr || *end != '\0') return false;
   if (pid == static_cast<long>(::getpid())) return false;
   return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
