@@ -41,7 +41,7 @@ for t in case csv; do
   echo "== fuzz_${t}: ${budget} s"
   log="$out/fuzz_${t}.log"
   if ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      "$out/fuzz_${t}" -max_total_time="$budget" -max_len=16384 -timeout=10 -rss_limit_mb=4096 \
+      "$out/fuzz_${t}" -seed=1 -max_total_time="$budget" -max_len=16384 -timeout=10 -rss_limit_mb=4096 \
       -artifact_prefix="$out/" -print_final_stats=1 "$out/corpus_${t}" > "$log" 2>&1; then
     grep -E "^stat::(number_of_executed_units|new_units_added)|^Done" "$log" || true
   else
