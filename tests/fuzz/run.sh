@@ -14,9 +14,8 @@ out=${build}/fuzz
 mkdir -p "$out/obj" "$out/corpus_case" "$out/corpus_csv"
 CXX=${CLANGXX:-clang++}
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
-       -DNDEBUG -Icommon/include -Imesh/include -Isolver/include -Ipostproc/include -Idesign/include
-       -Idynamics/include -Igraphics/render/include -Igraphics/raster/include -Igraphics/plot/include
-       -Icasefile/include -Icasefile/src -Ireport/include -I/usr/include/eigen3)
+       -DNDEBUG -Icasefile/src -I/usr/include/eigen3)
+for d in */include graphics/*/include; do flags+=("-I$d"); done  # every module's headers
 sources=(common/src/*.cpp casefile/src/*.cpp "${build}/casefile/material_library_data.cpp")
 objs=()
 for s in "${sources[@]}"; do
@@ -26,9 +25,11 @@ for s in "${sources[@]}"; do
   fi
   objs+=("$o")
 done
-libs=("${build}"/postproc/libvca_postproc.a "${build}"/design/libvca_design.a "${build}"/dynamics/libvca_dynamics.a
-      "${build}"/solver/libvca_solver.a "${build}"/mesh/libvca_mesh.a "${build}"/graphics/render/libvca_render.a
-      "${build}"/graphics/plot/libvca_plot.a "${build}"/graphics/raster/libvca_raster.a)
+# Every other vca library from the GCC build (common and casefile are compiled here, instrumented).
+libs=()
+for a in "${build}"/*/libvca_*.a "${build}"/graphics/*/libvca_*.a; do
+  case "$(basename "$a")" in libvca_common.a|libvca_casefile.a|libvca_cli.a|libvca_test_support.a) ;; *) libs+=("$a") ;; esac
+done
 syslibs=(-lfmt -lnlopt -lcholmod -lamd -lcolamd -lsuitesparseconfig -lopenblas -lgmp -lmpfr -lpng -lstb -lpthread -ldl)
 for t in case csv; do
   "$CXX" "${flags[@]}" -fsanitize=fuzzer "tests/fuzz/fuzz_${t}.cpp" "${objs[@]}" -Wl,--start-group "${libs[@]}" \
