@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -147,9 +148,13 @@ BodyForce body_force(const solver::MagnetostaticSolver& sv, const solver::Soluti
   so.newton.rtol_residual = std::min(so.newton.rtol_residual, 1e-12);
   so.newton.rtol_update = std::min(so.newton.rtol_update, 1e-10);
   so.newton.max_iterations = std::max(so.newton.max_iterations, 60);
+  // One deformed copy of the mesh and one solver on it for every virtual displacement: the
+  // topology is the same, so the pattern and the symbolic factorisation are made once
+  // (MagnetostaticSolver::update_geometry).
+  mesh::TriMesh md = m;
+  std::unique_ptr<solver::MagnetostaticSolver> s2;
   auto coenergy = [&](double d, const solver::Solution& base, bool zero_current) {
-    mesh::TriMesh md = m;
-    for (std::size_t v = 0; v < m.num_vertices; ++v) md.nodes[v].y() += d * w.g[v];
+    for (std::size_t v = 0; v < m.num_vertices; ++v) md.nodes[v].y() = m.nodes[v].y() + d * w.g[v];
     if (m.order == 2)
       for (std::size_t t = 0; t < m.num_triangles(); ++t)
         for (std::size_t k = 0; k < 3; ++k) {
@@ -164,8 +169,9 @@ BodyForce body_force(const solver::MagnetostaticSolver& sv, const solver::Soluti
         pb.coils[c].window->z0 += d;
         pb.coils[c].window->z1 += d;
       }
-    solver::MagnetostaticSolver s2(pb, md, so);
-    return s2.solve(&base).coenergy_J;
+    if (!s2) s2 = std::make_unique<solver::MagnetostaticSolver>(pb, md, so);
+    else s2->update_geometry(pb);
+    return s2->solve(&base).coenergy_J;
   };
   try {
     out.F_virtual = (coenergy(out.delta, sol, false) - coenergy(-out.delta, sol, false)) / (2 * out.delta);

@@ -66,10 +66,16 @@ Assembler::Assembler(const mesh::TriMesh& mesh, const std::vector<MaterialLaw>& 
                "region without a material law");
     (laws[static_cast<std::size_t>(mesh.tri_region[t])].linear() ? linear_ : nonlinear_).push_back(t);
   }
-  Ke_.assign(ne * nb * nb, 0.0);
+  refresh_linear_elements();
+}
+
+// Linear elements: K_e does not depend on A; computed once per geometry.
+void Assembler::refresh_linear_elements() {
+  const auto nb = static_cast<std::size_t>(nb_);
+  Ke_.assign(mesh_.num_triangles() * nb * nb, 0.0);
   double a0[6] = {0, 0, 0, 0, 0, 0};
   for (const std::size_t t : linear_)
-    element_jacobian(geo.element(t), laws[static_cast<std::size_t>(mesh.tri_region[t])], a0, &Ke_[t * nb * nb]);
+    element_jacobian(geo_.element(t), laws_[static_cast<std::size_t>(mesh_.tri_region[t])], a0, &Ke_[t * nb * nb]);
 }
 
 void Assembler::jacobian(const Eigen::VectorXd& A, std::vector<double>& values) const {

@@ -37,6 +37,9 @@ class Assembler {
   void internal_force(const Eigen::VectorXd& A, Eigen::VectorXd& f) const;
   /// Remanence load int nu_m Br d . G_i dV (nodal).
   Eigen::VectorXd magnet_load() const;
+  /// Recompute the cached element matrices of the linear elements after the geometry (the
+  /// GeometryCache held by reference) changed; the pattern is kept.
+  void refresh_linear_elements();
 
  private:
   const mesh::TriMesh& mesh_;

@@ -149,6 +149,16 @@ void MagnetostaticSolver::set_sources(const mesh::Problem& pb) {
   m.factor_valid = false;
 }
 
+void MagnetostaticSolver::update_geometry(const mesh::Problem& pb) {
+  Impl& m = *impl_;
+  m.geo = GeometryCache(m.mesh, m.geo.rule());  // the assembler reads it through its reference
+  m.assembler.refresh_linear_elements();
+  m.F_magnet = m.assembler.magnet_load();
+  m.frozen_A.resize(0);  // the frozen factor belongs to the old geometry
+  set_sources(pb);       // coil quadratures, loads and boundary values on the new geometry
+  if (m.body) set_body_source(m.body);
+}
+
 void MagnetostaticSolver::set_body_source(std::function<double(double, double)> f) {
   Impl& m = *impl_;
   m.body = std::move(f);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <thread>
 
@@ -255,4 +256,27 @@ TEST(Nonlinear, StatusInsteadOfAbortForANonFiniteLoad) {
   EXPECT_FALSE(s.converged);
   EXPECT_TRUE(s.breakdown);
   EXPECT_NE(s.reason.find("not finite"), std::string::npos) << s.reason;
+}
+
+// update_geometry (T3.19's virtual displacements): a solver whose mesh nodes moved (the same
+// topology) gives the solution of a new solver on the moved mesh, nonlinear iron and magnet
+// included, to the Newton tolerance; the pattern and the symbolic factorisation are kept.
+TEST(Nonlinear, UpdateGeometryEqualsAFreshSolverOnTheMovedMesh) {
+  const Paper& p = paper();
+  mesh::TriMesh moved = p.m;
+  SolverOptions o;
+  o.newton.rtol_residual = 1e-12;
+  o.newton.rtol_update = 1e-10;
+  MagnetostaticSolver kept(p.pb, moved, o);
+  const Solution s0 = kept.solve();
+  // A smooth deformation: z += 0.02 mm sin(pi r / R) with R the mesh's radius (no element inverts).
+  double R = 0;
+  for (const auto& n : moved.nodes) R = std::max(R, n.x());
+  for (auto& n : moved.nodes) n.y() += 2e-5 * std::sin(std::numbers::pi * n.x() / R);
+  kept.update_geometry(p.pb);
+  const Solution a = kept.solve(&s0);
+  const Solution b = MagnetostaticSolver(p.pb, moved, o).solve(&s0);
+  EXPECT_LT(max_rel_diff(a.A, b.A), 1e-9);
+  EXPECT_NEAR(a.coenergy_J, b.coenergy_J, 1e-12 * b.coenergy_J);
+  EXPECT_GT(std::abs(a.coenergy_J - s0.coenergy_J), 1e-9 * s0.coenergy_J);  // the geometry did change
 }

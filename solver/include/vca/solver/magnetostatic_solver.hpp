@@ -72,6 +72,11 @@ class MagnetostaticSolver {
   /// and magnets must be those of the constructor's problem (throws InputError otherwise). The
   /// geometry, the sparsity pattern and the symbolic factorisation are kept.
   void set_sources(const mesh::Problem& problem);
+  /// The mesh given to the constructor has moved nodes (the same topology, e.g. a virtual
+  /// displacement of a body, T3.19): recompute the element geometry, the remanence and coil loads
+  /// and the coil quadratures, and take the sources of @p problem (as set_sources); the sparsity
+  /// pattern and the symbolic factorisation are kept. Throws SolverError for an inverted element.
+  void update_geometry(const mesh::Problem& problem);
   /// Extra azimuthal current density J_phi = f(r, z) [A/m^2] on the whole mesh (manufactured
   /// solutions); integrated with the element rule. Empty function = none.
   void set_body_source(std::function<double(double r, double z)> f);
