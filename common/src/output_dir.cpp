@@ -225,8 +225,7 @@ void OutputDir::commit_exchange() {
     return;
   }
   const std::set<std::string> stale = read_manifest(dir_ / manifest_name(owner_));
-  const std::vector<std::string> mine = written();
-  const std::set<std::string> replaced(mine.begin(), mine.end());
+  const std::set<std::string> replaced(written_.begin(), written_.end());
   for (const auto& rel : files_under(dir_)) {
     if (replaced.count(rel) || stale.count(rel) || rel == manifest_name(owner_)) continue;
     const fs::path from = dir_ / rel, to = staging_ / rel;
@@ -252,13 +251,12 @@ void OutputDir::commit_exchange() {
 void OutputDir::commit_in_place() {
   std::error_code ec;
   const std::set<std::string> stale = read_manifest(dir_ / manifest_name(owner_));
-  const std::vector<std::string> mine = written();
-  for (const auto& rel : mine) {
+  for (const auto& rel : written_) {
     const fs::path target = dir_ / rel;
     fs::create_directories(target.parent_path());
     fs::rename(staging_ / rel, target);
   }
-  const std::set<std::string> now(mine.begin(), mine.end());
+  const std::set<std::string> now(written_.begin(), written_.end());
   for (const auto& rel : stale)
     if (!now.count(rel)) fs::remove(dir_ / rel, ec);
   fs::rename(staging_ / manifest_name(owner_), dir_ / manifest_name(owner_));

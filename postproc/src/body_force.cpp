@@ -122,12 +122,13 @@ BodyForce body_force(const solver::MagnetostaticSolver& sv, const solver::Soluti
   if (!w.valid) {
     out.valid = false;
     out.reason = w.reason;
-    out.F_stress = out.F_stress_raw = out.F_virtual = nan;
+    out.F_stress = out.F_stress_raw = out.F_zero_raw = out.F_virtual = nan;
     return out;
   }
   out.subtracted = zero_field_exerts_no_force(sv, in, zero);
   out.F_stress_raw = stress_tensor_force_z(m, sv.geometry(), w, sol.A);
-  out.F_stress = out.F_stress_raw - (out.subtracted ? stress_tensor_force_z(m, sv.geometry(), w, zero.solution->A) : 0.0);
+  out.F_zero_raw = zero.solution ? stress_tensor_force_z(m, sv.geometry(), w, zero.solution->A) : nan;
+  out.F_stress = out.F_stress_raw - (out.subtracted ? out.F_zero_raw : 0.0);
   out.F_virtual = nan;
   if (!options.virtual_work) return out;
 

@@ -7,6 +7,7 @@
 #include <vca/common/progress.hpp>
 #include <vca/common/units.hpp>
 #include <vca/postproc/body_force.hpp>
+#include <vca/postproc/evaluate.hpp>
 #include <vca/postproc/force.hpp>
 #include <vca/postproc/solve_at.hpp>
 #include <vca/mesh/mesher.hpp>
@@ -38,19 +39,13 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 // (differences of W' between positions with different meshes would be noise, T3.5).
 SweepResult run_moving_sweep(const mesh::Model& c, const SweepOptions& options) {
   const auto t_start = Clock::now();
-  SweepResult res;
-  res.case_name = c.name;
-  res.case_file = c.source;
-  res.post = options.post;
-  res.solver_options = options.solver;
+  SweepResult res = sweep_result_of(c, options);  // run_sweep has checked the positions
   const PostprocOptions& po = res.post;
   const std::string& file = c.source;
   if (options.keep_solutions)
     throw common::InputError(file, "sweep.moving", 0,
                              "frames (vca sweep --render) need one fixed mesh; a sweep that moves regions meshes "
                              "every position");
-  res.x = options.x;
-  for (double x : res.x) c.check_position(x, "sweep");
   BodySpec body{"moving", {}};
   for (const auto& r : c.base.regions)
     if (r.moves) body.parts.push_back(r.name);
@@ -80,8 +75,6 @@ SweepResult run_moving_sweep(const mesh::Model& c, const SweepOptions& options) 
   BodyForceOptions bo;
   bo.band = po.stress_band;
   bo.solver = options.solver;
-  BodyForceOptions bo_detent = bo;
-  bo_detent.virtual_work = false;
 
   const auto run_job = [&](std::size_t job) {
         const std::size_t k = job / nx, i = job % nx;
@@ -104,14 +97,13 @@ SweepResult run_moving_sweep(const mesh::Model& c, const SweepOptions& options) 
           const auto t0 = Clock::now();
           const ZeroCurrentReference zero{&at.zero.solution, at.setup.coil};
           const BodyForce fb = body_force(at.solver(), at.solution, body, bo, zero);
-          const BodyForce fd = body_force(*at.zero.solver, at.zero.solution, body, bo_detent);
           if (!fb.valid) common::log::warn("sweep at x = {:.6g} mm: force on the moving body: {}", x / common::units::mm, fb.reason);
           row.F_body = fb.F_stress;
           row.F_body_virtual = fb.F_virtual;
           // With the subtraction the zero-current field pulls on nothing exactly (T3.19): no detent.
-          row.F_detent = fb.subtracted ? 0.0 : fd.F_stress_raw;
+          row.F_detent = fb.subtracted ? 0.0 : fb.F_zero_raw;
           row.F_virtual = fb.F_virtual;
-          row.K = I != 0 ? (fb.F_stress_raw - fd.F_stress_raw) / I : nan;
+          row.K = I != 0 ? (fb.F_stress_raw - fb.F_zero_raw) / I : nan;
           row.kB_exact = nan;  // the moving part is not the coil: d psi_magnet / dx by differences only
           per_row[job].stress = since(t0);
         } else {
@@ -166,11 +158,7 @@ SweepResult run_moving_sweep(const mesh::Model& c, const SweepOptions& options) 
   for (std::size_t i = 0; i < nx; ++i) psi_m[i] = res.rows[i].psi_magnet;
   const std::vector<double> kB = derivative_3pt(res.x, psi_m);
   for (std::size_t k = 0; k < nI; ++k)
-    for (std::size_t i = 0; i < nx; ++i) {
-      SweepRow& row = res.rows[k * nx + i];
-      row.kB = kB[i];
-      if (row.I == 0 && row.ok()) row.K = nan;  // F / I has no limit from one current here
-    }
+    for (std::size_t i = 0; i < nx; ++i) res.rows[k * nx + i].kB = kB[i];
   for (const auto& t : per_row) {
     res.timings.mesh += t.mesh;
     res.timings.setup += t.setup;

@@ -133,17 +133,22 @@ SweepRow failed_row(double x, double I, int status, const std::string& reason) {
 // from the solution with the coil's current zero, so that the result of each position depends on
 // its block only, never on the number of threads, the scheduling or (with distribute, issue 18)
 // the rank that solved it.
-SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
-  const auto t_start = Clock::now();
+SweepResult sweep_result_of(const mesh::Model& c, const SweepOptions& options) {
   SweepResult res;
   res.case_name = c.name;
   res.case_file = c.source;
   res.post = options.post;
   res.solver_options = options.solver;
+  res.x = options.x;
+  return res;
+}
+
+SweepResult run_sweep(const mesh::Model& c, const SweepOptions& options) {
+  const auto t_start = Clock::now();
+  SweepResult res = sweep_result_of(c, options);
   const PostprocOptions& po = res.post;
   const std::string& file = c.source;
 
-  res.x = options.x;
   if (res.x.empty()) throw common::InputError(file, "sweep", 0, "no positions to sweep");
   for (std::size_t i = 1; i < res.x.size(); ++i)
     if (!(res.x[i] > res.x[i - 1]))

@@ -70,6 +70,16 @@ inline mesh::Problem coaxial_problem(const CoaxialCoils& cc, double I1, double I
   return pb;
 }
 
+/// coaxial_problem() with coil 2 as a region of its own (the conforming model: no window, fixed).
+inline mesh::Problem conforming_coaxial_problem(const CoaxialCoils& cc, double I1, double I2, double h) {
+  mesh::Problem pb = coaxial_problem(cc, I1, I2, h);
+  pb.regions[1] = rect_region("coil2", "copper", cc.c2);
+  pb.coils[1].window.reset();
+  pb.coils[1].moves = false;
+  pb.finalise("coaxial");
+  return pb;
+}
+
 /// F_z on coil 2 with I1 = 1 A, I2 = 2 A: the exact I1 I2 dM/dz2 and the FE value three ways
 /// (Lorentz, stress tensor, virtual work over +-0.25 mm) on one band mesh of size @p h_mesh.
 struct CoaxialForces {

@@ -83,14 +83,7 @@ TEST(CoaxialCoils, ConformingCoilLorentzAndStressTensor) {
   const test::CoaxialCoils cc;
   const double I1 = 1.0, I2 = 2.0, h = 0.4e-3;
   const double exact = I1 * I2 * test::thick_integral(cc.c1, cc.N1, cc.c2, cc.N2, 12, test::filament_dM_dd);
-  auto problem = [&](double i2) {
-    mesh::Problem pb = test::coaxial_problem(cc, I1, i2, h);
-    pb.regions[1] = test::rect_region("coil2", "copper", cc.c2);
-    pb.coils[1].window.reset();
-    pb.coils[1].moves = false;
-    pb.finalise("coaxial");
-    return pb;
-  };
+  auto problem = [&](double i2) { return test::conforming_coaxial_problem(cc, I1, i2, h); };
   const mesh::Problem pb = problem(I2);
   const mesh::TriMesh m = mesh::generate_mesh(pb);
   solver::MagnetostaticSolver sv(pb, m), sv0(problem(0.0), m);

@@ -47,6 +47,7 @@ struct BodyForce {
   std::string name;
   double F_stress = 0;      ///< (T3.2), minus F_stress(B_0) when `subtracted` [N]; NaN when not valid
   double F_stress_raw = 0;  ///< (T3.2) of the field as it is [N]
+  double F_zero_raw = 0;    ///< (T3.2) of the zero-current field (the detent force) [N]; NaN without one
   double F_virtual = 0;     ///< (T3.19), minus the same of B_0 when `subtracted` [N]; NaN when not computed
   bool subtracted = false;  ///< the zero-current force (exactly 0 for exact fields) was subtracted
   double delta = 0;      ///< the virtual displacement [m]

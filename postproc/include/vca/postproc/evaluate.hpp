@@ -36,5 +36,7 @@ inline int solve_status(const solver::Solution& s) { return s.converged ? 0 : (s
 /// The row of a position that could not be solved: x, I, status and reason set, every computed
 /// value NaN (run_sweep and solve_at).
 SweepRow failed_row(double x, double I, int status, const std::string& reason);
+/// A SweepResult with the case's names and the sweep's settings filled in (both kinds of sweep).
+SweepResult sweep_result_of(const mesh::Model& model, const SweepOptions& options);
 
 }  // namespace vca::postproc

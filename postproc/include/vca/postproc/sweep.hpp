@@ -169,9 +169,9 @@ SweepRow read_row_bytes(common::ByteReader& r);
 /// (SweepRow::status, reason) and the sweep goes on; SweepResult::failed() counts them.
 SweepResult run_sweep(const mesh::Model& model, const SweepOptions& options);
 
-/// (T3.20) The sweep of a model whose regions move (`moves`, [sweep] moving): each position (and
-/// current) posed and meshed at x by solve_at() and solved from its own zero-current field; the
-/// force on the moving body (F_body, F_body_virtual: T3.19) and its detent force F_detent per
+/// (T3.20) The sweep of a model whose regions move (`moves`, [sweep] moving), as run_sweep() calls
+/// it after checking the positions: each position (and current) posed and meshed at x by
+/// solve_at() and solved from its own zero-current field; the force on the moving body (F_body, F_body_virtual: T3.19) and its detent force F_detent per
 /// row; F_virtual = F_body_virtual, K = (F_body - F_detent) / I. Positions are independent (no warm
 /// start across meshes): the result does not depend on the thread count. No error estimate and no
 /// kept solutions (each row has its own mesh: InputError for keep_solutions).
